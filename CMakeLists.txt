@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(texstitch VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TEXSTITCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TEXSTITCH_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(TEXSTITCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TEXSTITCH_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
+include(texstitch_warnings)
+include(texstitch_dependencies)
+
+# Layers, each depending only on the ones above it:
+#   stitch  (glm only: the algorithm, no files, no GL)
+#   io      (tinygltf, tinyobjloader, OpenImageIO, nlohmann-json: files in and out)
+#   app     (the texstitch executable: command line, later the editor)
+add_subdirectory(stitch)
+#add_subdirectory(io)
+#add_subdirectory(app)
+
+if(TEXSTITCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TEXSTITCH_BUILD_BENCH AND NOT TEXSTITCH_SANITIZE)
+  #add_subdirectory(bench)
+endif()

@@ -1,0 +1,18 @@
+# The stitch module: the algorithm alone. glm and the standard library, nothing graphical,
+# no file formats.
+add_library(texstitch_stitch
+  src/types.cpp
+  src/geometry.cpp
+  src/box_projection.cpp
+  src/face_selection.cpp
+  src/occlusion.cpp
+  src/pixel_codec.cpp
+  src/detail_sampling.cpp
+  src/seam_padding.cpp
+  src/report.cpp
+  src/stitch.cpp
+  src/live_preview.cpp
+  src/naive.cpp)
+add_library(texstitch::stitch ALIAS texstitch_stitch)
+target_include_directories(texstitch_stitch PUBLIC include PRIVATE src)
+target_link_libraries(texstitch_stitch PUBLIC glm::glm PRIVATE Threads::Threads texstitch_warnings)

@@ -1,0 +1,153 @@
+// texstitch stitch module: the entry points.
+//
+// The pipeline follows the paper's steps, one source file each:
+//   box_projection    scene point -> box space -> detail st
+//   face_selection    exact triangle/box overlap, facing rule
+//   occlusion         first surface along each projection ray (a depth map on the front face)
+//   uv_raster         texels a UV triangle covers, including partly covered border texels
+//   detail_sampling   footprint-matched filtering of the detail (bilinear or anisotropic mips)
+//   compositing       blend modes in linear light, written back in the target's own encoding
+//   seam_padding      grow the stamp into the gutter, never into another island
+//   report            faces, texels and the warnings an artist needs
+// stitch.cpp chains them; live_preview.cpp re-stitches incrementally for the editor.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "texstitch/types.h"
+
+namespace texstitch {
+
+// Half-open texel rectangle [x0, x1) x [y0, y1). Empty when x0 >= x1 or y0 >= y1.
+struct Rect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+    long long area() const { return empty() ? 0 : 1LL * (x1 - x0) * (y1 - y0); }
+};
+Rect rect_union(const Rect& a, const Rect& b);
+Rect rect_intersection(const Rect& a, const Rect& b);
+Rect rect_grow(const Rect& r, int by, int width, int height);  // clamped to the image
+
+// The detail prepared for sampling: linear light (colour targets) or raw data (data targets),
+// premultiplied by its straight alpha, as a box-filtered mip pyramid, level 0 first.
+struct DetailPyramid {
+    struct Level {
+        int width = 0;
+        int height = 0;
+        std::vector<glm::vec4> texels;  // row-major, row 0 = top of the detail image
+    };
+    std::vector<Level> levels;
+    bool as_colour = true;
+};
+
+// Decodes `detail` into `out`. as_colour: decode sRGB details into linear light (for colour
+// targets); otherwise values are taken as linear data. Returns "" or an error sentence.
+std::string prepare_detail(const Image& detail, bool as_colour, DetailPyramid* out);
+
+// A triangle of the scene: primitive index and triangle index inside it.
+struct FaceRef {
+    std::uint32_t primitive = 0;
+    std::uint32_t triangle = 0;
+};
+
+enum class WarningKind : std::uint8_t {
+    NothingHit,       // the box touches no face that uses the target channel
+    SharedTexels,     // stamped texels are also used by faces that were not stamped
+    LowTexelDensity,  // the target is much coarser than the detail: the stamp will blur
+    NothingStamped,   // faces were hit but every one was rejected (facing, occlusion, fades)
+};
+const char* warning_kind_name(WarningKind kind);  // "nothing-hit", ...
+
+struct Warning {
+    WarningKind kind = WarningKind::NothingHit;
+    std::string message;  // one sentence for the artist
+    int image = -1;       // image concerned, or -1
+    // SharedTexels: the unstamped faces using stamped texels, their count, and where they are.
+    std::vector<FaceRef> faces;  // at most kMaxWarningFaces
+    std::size_t face_count = 0;
+    std::size_t texel_count = 0;
+    glm::vec3 where_min{0.0f}, where_max{0.0f};  // scene-space bounds of those faces
+    // LowTexelDensity: detail pixels per target texel, along the footprint's longer axis.
+    float factor = 0.0f;
+};
+inline constexpr std::size_t kMaxWarningFaces = 65536;
+
+struct ImageReport {
+    int image = -1;
+    std::size_t faces_stamped = 0;   // faces that wrote at least one texel into this image
+    std::size_t texels_written = 0;  // texels stamped (padding not included)
+    Rect changed;                    // bounding rect of the stamped texels
+};
+
+struct StitchReport {
+    std::size_t faces_selected = 0;  // faces using the target channel that intersect the box
+    std::size_t faces_facing = 0;    // of those, the ones passing the facing rule
+    std::size_t texels_written = 0;
+    std::vector<ImageReport> images;
+    std::vector<Warning> warnings;
+    std::string error;  // non-empty: the stitch was not applied (bad box, bad detail, ...)
+};
+
+struct StackReport {
+    std::vector<StitchReport> stitches;
+    std::size_t texels_padded = 0;
+    std::vector<int> changed_images;  // images with at least one texel changed
+};
+
+// One layer of the stack. `detail` must outlive the call and have been prepared with
+// as_colour == is_colour_channel(options.target).
+struct StitchLayer {
+    const DetailPyramid* detail = nullptr;
+    Box box;
+    StitchOptions options;
+};
+
+// Checks a box and options: finite values, positive size, unit-length rotation (within 1e-3),
+// opacity in [0,1], fade angles in [0,180], depth fade in [0,1], padding >= -1.
+// Returns "" or a sentence naming the field.
+std::string validate_layer(const Box& box, const StitchOptions& options);
+
+// Stitches layers onto images. Construct once per scene: it flattens the geometry and caches
+// per-image UV coverage, so several bakes (or the editor's live preview) reuse that work.
+class Stitcher {
+public:
+    // The scene is copied into a flat triangle list; `scene` need not outlive the Stitcher.
+    explicit Stitcher(const Scene& scene);
+    ~Stitcher();
+    Stitcher(const Stitcher&) = delete;
+    Stitcher& operator=(const Stitcher&) = delete;
+
+    // Number of worker threads for stamping (default: hardware concurrency, at most 8).
+    void set_threads(int threads);
+
+    std::size_t triangle_count() const;
+    FaceRef face(std::size_t triangle) const;
+
+    // Applies `layers` in order onto `images`, then pads the seams. images[i] must have the size
+    // scene.image_sizes[i] wherever a layer stamps image i; images no face uses may be empty.
+    // Texels no layer stamps are left byte-identical. Errors in one layer are reported in its
+    // StitchReport::error and that layer is skipped; the others are applied.
+    StackReport apply(std::vector<Image>& images, const std::vector<StitchLayer>& layers);
+
+    // The texels of `image` that some triangle covers (1 = partly, 2 = texel centre inside),
+    // 0 = gutter. Built on first use and cached. Row-major, image-sized.
+    const std::vector<std::uint8_t>& coverage(int image);
+
+    // The internal state, exposed to the incremental re-stitcher in live_preview.cpp.
+    struct Impl;
+    Impl& impl() { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+// The paper's own loop, kept as the benchmark baseline: for every texel of the target, test
+// every selected face; centre sampling, nearest detail pixel, no padding, no facing, no
+// occlusion. Not used by texstitch itself.
+std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Image& detail,
+                         const Box& box, Channel channel);
+
+}  // namespace texstitch

@@ -1,0 +1,121 @@
+#include "texstitch/live_preview.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "stitcher_impl.h"
+
+namespace texstitch {
+
+namespace {
+
+bool same_layer(const StitchLayer& a, const StitchLayer& b) {
+    const StitchOptions &x = a.options, &y = b.options;
+    return a.detail == b.detail && a.box.center == b.box.center && a.box.rotation == b.box.rotation &&
+           a.box.size == b.box.size && x.target == y.target && x.opacity == y.opacity && x.blend == y.blend &&
+           x.facing == y.facing && x.occlusion == y.occlusion && x.angle_fade_start == y.angle_fade_start &&
+           x.angle_fade_end == y.angle_fade_end && x.depth_fade == y.depth_fade && x.padding == y.padding;
+}
+
+void add_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r) {
+    if (r.empty()) return;
+    auto it = std::find_if(list.begin(), list.end(), [&](const auto& p) { return p.first == image; });
+    if (it == list.end()) list.emplace_back(image, r);
+    else it->second = rect_union(it->second, r);
+}
+
+bool overlaps(const std::vector<std::pair<int, Rect>>& a, const std::vector<std::pair<int, Rect>>& b) {
+    for (const auto& [ia, ra] : a) {
+        for (const auto& [ib, rb] : b) {
+            if (ia == ib && !rect_intersection(ra, rb).empty()) return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+LivePreview::LivePreview(Stitcher& stitcher, std::vector<Image> sources)
+    : stitcher_(stitcher), sources_(std::move(sources)), images_(sources_) {}
+
+const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
+                                       std::vector<std::pair<int, Rect>>* dirty_out) {
+    Stitcher::Impl& impl = stitcher_.impl();
+    if (images_.size() < impl.geo.image_sizes.size()) images_.resize(impl.geo.image_sizes.size());
+    // Which texels must be redone: the old footprint of every layer that changed, moved in the
+    // stack or went away, and the planned footprint of its new state.
+    std::vector<std::pair<int, Rect>> dirty;
+    std::vector<std::vector<std::pair<int, Rect>>> planned(layers.size());
+    std::vector<bool> changed(layers.size(), false);
+    for (std::size_t i = 0; i < std::max(layers.size(), previous_.size()); ++i) {
+        const bool had = i < previous_.size(), has = i < layers.size();
+        if (!first_ && had && has && same_layer(previous_[i].layer, layers[i])) continue;
+        if (had && !first_) {
+            for (const auto& [image, r] : previous_[i].rects) add_rect(dirty, image, r);
+        }
+        if (has) {
+            changed[i] = true;
+            planned[i] = impl.plan(layers[i]);
+            for (const auto& [image, r] : planned[i]) add_rect(dirty, image, r);
+        }
+    }
+    if (!first_ && dirty.empty() && layers.size() == previous_.size()) {
+        if (dirty_out) dirty_out->clear();
+        return report_;
+    }
+
+    // Restore the sources there and forget what was changed there.
+    for (const auto& [image, r] : dirty) {
+        Image& img = images_[static_cast<std::size_t>(image)];
+        const Image& src = sources_[static_cast<std::size_t>(image)];
+        if (img.pixels.size() != src.pixels.size()) continue;
+        Stitcher::Impl::ImageState& st = impl.state(image);
+        const std::size_t px = pixel_bytes(img);
+        for (int y = r.y0; y < r.y1; ++y) {
+            const std::size_t offset = (static_cast<std::size_t>(y) * img.width + r.x0);
+            std::memcpy(img.pixels.data() + offset * px, src.pixels.data() + offset * px,
+                        static_cast<std::size_t>(r.x1 - r.x0) * px);
+            std::memset(st.changed.data() + offset, 0, static_cast<std::size_t>(r.x1 - r.x0));
+        }
+    }
+
+    // Re-stitch, in stack order, every layer that touches the dirty texels, clipped to them.
+    std::vector<Footprint> next(layers.size());
+    StackReport report;
+    report.stitches.resize(layers.size());
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+        next[i].layer = layers[i];
+        const bool reuse = !changed[i] && i < previous_.size();
+        if (reuse) {
+            next[i].rects = previous_[i].rects;
+            report.stitches[i] = i < report_.stitches.size() ? report_.stitches[i] : StitchReport{};
+            if (!overlaps(next[i].rects, dirty)) continue;
+        }
+        StitchReport r = impl.stamp(images_, layers[i], &dirty);
+        if (reuse) continue;  // its clipped report is partial; keep the full one
+        for (const ImageReport& ir : r.images) {
+            if (ir.texels_written == 0) continue;
+            const ImageSize size = impl.geo.image_sizes[static_cast<std::size_t>(ir.image)];
+            add_rect(next[i].rects, ir.image, rect_grow(ir.changed, layers[i].options.padding, size.width, size.height));
+        }
+        report.stitches[i] = std::move(r);
+    }
+    for (const auto& [image, r] : dirty) {
+        report.texels_padded += impl.pad(images_[static_cast<std::size_t>(image)], image, r);
+    }
+    for (const Footprint& f : next) {
+        for (const auto& [image, r] : f.rects) {
+            if (std::find(report.changed_images.begin(), report.changed_images.end(), image) ==
+                report.changed_images.end()) {
+                report.changed_images.push_back(image);
+            }
+        }
+    }
+    previous_ = std::move(next);
+    report_ = std::move(report);
+    first_ = false;
+    if (dirty_out) *dirty_out = dirty;
+    return report_;
+}
+
+}  // namespace texstitch

@@ -1,0 +1,59 @@
+#include "occlusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace texstitch::detail {
+
+DepthMap::DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution) {
+    const float longer = std::max(frame.size.x, frame.size.y);
+    cell_ = longer / static_cast<float>(resolution);
+    width_ = std::max(1, static_cast<int>(std::ceil(frame.size.x / cell_)));
+    height_ = std::max(1, static_cast<int>(std::ceil(frame.size.y / cell_)));
+    origin_ = glm::vec2(-frame.half.x, -frame.half.y);
+    depth_range_ = frame.size.z;
+    const float lowest = -std::numeric_limits<float>::infinity();
+    depth_.assign(static_cast<std::size_t>(width_) * height_, lowest);
+    const float zmin = -frame.half.z, zmax = frame.half.z;
+    for (const SelectedFace& f : occluders) {
+        // Cell-space corners.
+        glm::vec2 v[3];
+        for (int k = 0; k < 3; ++k) v[k] = (glm::vec2(f.box[k]) - origin_) / cell_;
+        const float area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+        if (!(std::fabs(area) > 1e-12f)) continue;  // edge-on to the projector: hides nothing
+        const int x0 = std::max(0, static_cast<int>(std::floor(std::min({v[0].x, v[1].x, v[2].x}))));
+        const int x1 = std::min(width_, static_cast<int>(std::ceil(std::max({v[0].x, v[1].x, v[2].x}))));
+        const int y0 = std::max(0, static_cast<int>(std::floor(std::min({v[0].y, v[1].y, v[2].y}))));
+        const int y1 = std::min(height_, static_cast<int>(std::ceil(std::max({v[0].y, v[1].y, v[2].y}))));
+        const float inv = 1.0f / area;
+        for (int y = y0; y < y1; ++y) {
+            for (int x = x0; x < x1; ++x) {
+                const glm::vec2 p(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+                const float w0 = ((v[1].x - p.x) * (v[2].y - p.y) - (v[2].x - p.x) * (v[1].y - p.y)) * inv;
+                const float w1 = ((v[2].x - p.x) * (v[0].y - p.y) - (v[0].x - p.x) * (v[2].y - p.y)) * inv;
+                const float w2 = 1.0f - w0 - w1;
+                if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
+                const float z = w0 * f.box[0].z + w1 * f.box[1].z + w2 * f.box[2].z;
+                if (z < zmin || z > zmax) continue;  // that part of the surface is outside the box
+                float& d = depth_[static_cast<std::size_t>(y) * width_ + x];
+                d = std::max(d, z);
+            }
+        }
+    }
+}
+
+bool DepthMap::visible(const glm::vec3& p, const glm::vec3& n) const {
+    if (width_ == 0) return true;
+    const glm::vec2 c = (glm::vec2(p) - origin_) / cell_;
+    const int x = std::clamp(static_cast<int>(std::floor(c.x)), 0, width_ - 1);
+    const int y = std::clamp(static_cast<int>(std::floor(c.y)), 0, height_ - 1);
+    const float d = depth_[static_cast<std::size_t>(y) * width_ + x];
+    // The surface's own depth may differ from the cell-centre sample by its slope times up to
+    // one cell diagonal; tolerate that, plus a small constant for float error.
+    const float slope = std::min((std::fabs(n.x) + std::fabs(n.y)) / std::max(std::fabs(n.z), 1e-3f), 50.0f);
+    const float bias = cell_ * (1.0f + slope) + depth_range_ * 1e-4f;
+    return p.z >= d - bias;
+}
+
+}  // namespace texstitch::detail

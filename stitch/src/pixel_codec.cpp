@@ -1,0 +1,21 @@
+#include "pixel_codec.h"
+
+namespace texstitch::detail {
+
+Srgb8::Srgb8() {
+    for (int i = 0; i < 256; ++i) decode[i] = srgb_to_linear(static_cast<float>(i) / 255.0f);
+    for (int k = 0; k < 255; ++k) {
+        // The encoded value crosses k + 0.5 here; computed in double to land exactly on the
+        // rounding boundary of round(255 * linear_to_srgb(l)).
+        const double e = (k + 0.5) / 255.0;
+        const double l = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+        threshold[k] = static_cast<float>(l);
+    }
+}
+
+const Srgb8& srgb8() {
+    static const Srgb8 codec;
+    return codec;
+}
+
+}  // namespace texstitch::detail

@@ -1,0 +1,104 @@
+// Internal: reading and writing one pixel of an Image as linear floats.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "texstitch/types.h"
+
+namespace texstitch::detail {
+
+// sRGB transfer functions (IEC 61966-2-1).
+inline float srgb_to_linear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+inline float linear_to_srgb(float l) {
+    return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+}
+
+// Exact 8-bit sRGB codec: decode by table; encode by searching the 255 decision thresholds, so
+// encode(decode(x)) == x for every byte and encode(l) == round(255 * linear_to_srgb(l)).
+struct Srgb8 {
+    float decode[256];
+    float threshold[255];  // linear value at which the code steps from k to k + 1
+    Srgb8();
+    std::uint8_t encode(float linear) const {
+        if (!(linear > threshold[0])) return 0;  // also catches NaN
+        int lo = 0, hi = 255;                    // invariant: threshold[lo-1] < linear, answer in [lo, hi]
+        while (lo < hi) {
+            const int mid = (lo + hi) / 2;
+            if (linear > threshold[mid]) lo = mid + 1;
+            else hi = mid;
+        }
+        return static_cast<std::uint8_t>(lo);
+    }
+};
+const Srgb8& srgb8();
+
+// Reads channel values of pixel `index` as floats, 0..1 for integer types; decodes sRGB to
+// linear for the colour channels (not alpha) when `decode_srgb`.
+inline void read_pixel(const Image& img, std::size_t index, bool decode_srgb, float out[4]) {
+    const int n = img.channels;
+    const int colour = (n == 2 || n == 4) ? n - 1 : n;
+    switch (img.type) {
+        case PixelType::U8: {
+            const std::uint8_t* p = img.pixels.data() + index * static_cast<std::size_t>(n);
+            const Srgb8& s = srgb8();
+            for (int c = 0; c < n; ++c) out[c] = (decode_srgb && c < colour) ? s.decode[p[c]] : p[c] * (1.0f / 255.0f);
+            break;
+        }
+        case PixelType::U16: {
+            const std::uint16_t* p = reinterpret_cast<const std::uint16_t*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
+            for (int c = 0; c < n; ++c) {
+                const float v = p[c] * (1.0f / 65535.0f);
+                out[c] = (decode_srgb && c < colour) ? srgb_to_linear(v) : v;
+            }
+            break;
+        }
+        case PixelType::F32: {
+            const float* p = reinterpret_cast<const float*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
+            for (int c = 0; c < n; ++c) out[c] = (decode_srgb && c < colour) ? srgb_to_linear(p[c]) : p[c];
+            break;
+        }
+    }
+}
+
+// Writes the first `count` channels of pixel `index` from linear floats (the rest untouched).
+inline void write_pixel(Image& img, std::size_t index, bool encode_srgb, const float in[4], int count) {
+    const int n = img.channels;
+    const int colour = (n == 2 || n == 4) ? n - 1 : n;
+    switch (img.type) {
+        case PixelType::U8: {
+            std::uint8_t* p = img.pixels.data() + index * static_cast<std::size_t>(n);
+            const Srgb8& s = srgb8();
+            for (int c = 0; c < count; ++c) {
+                if (encode_srgb && c < colour) {
+                    p[c] = s.encode(in[c]);
+                } else {
+                    const float v = std::fmin(std::fmax(in[c], 0.0f), 1.0f);
+                    p[c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
+                }
+            }
+            break;
+        }
+        case PixelType::U16: {
+            std::uint16_t* p = reinterpret_cast<std::uint16_t*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
+            for (int c = 0; c < count; ++c) {
+                float v = (encode_srgb && c < colour) ? linear_to_srgb(std::fmax(in[c], 0.0f)) : in[c];
+                v = std::fmin(std::fmax(v, 0.0f), 1.0f);
+                p[c] = static_cast<std::uint16_t>(std::lround(v * 65535.0f));
+            }
+            break;
+        }
+        case PixelType::F32: {
+            float* p = reinterpret_cast<float*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
+            for (int c = 0; c < count; ++c) {
+                p[c] = (encode_srgb && c < colour) ? linear_to_srgb(std::fmax(in[c], 0.0f)) : in[c];
+            }
+            break;
+        }
+    }
+}
+
+}  // namespace texstitch::detail

@@ -1,0 +1,110 @@
+#include "report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "uv_raster.h"
+
+namespace texstitch::detail {
+
+namespace {
+std::string format_point(const glm::vec3& p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", static_cast<double>(p.x), static_cast<double>(p.y),
+                  static_cast<double>(p.z));
+    return buf;
+}
+}  // namespace
+
+void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
+                          std::vector<std::uint8_t>& scratch, const Rect& changed,
+                          const std::vector<std::uint32_t>& stamped, std::vector<Warning>* out) {
+    const Geometry::ChannelUv& ch = g.channels[channel];
+    const ImageSize size = g.image_sizes[static_cast<std::size_t>(image)];
+    const int W = size.width, H = size.height;
+    std::vector<std::uint32_t> sorted = stamped;
+    std::sort(sorted.begin(), sorted.end());
+    Warning w;
+    w.kind = WarningKind::SharedTexels;
+    w.image = image;
+    glm::vec3 lo(1e30f), hi(-1e30f), centroid(0.0f);
+    std::size_t texels = 0;
+    std::vector<std::uint8_t>& marks = scratch;
+    for (std::size_t t = 0; t < g.triangle_count; ++t) {
+        if (ch.image[t] != image) continue;
+        if (std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(t))) continue;
+        const glm::vec2* uv = &ch.uv[t * 3];
+        const glm::vec2 scale(static_cast<float>(W), static_cast<float>(H));
+        const UvTriangle tri = make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
+        std::size_t hits = 0;
+        rasterize_uv(tri, W, H, static_cast<Wrap>(ch.wrap[t] & 0xF), static_cast<Wrap>(ch.wrap[t] >> 4), changed,
+                     false, [&](int i, int j, float, float, float, float, float, bool inside) {
+                         std::uint8_t& m = marks[static_cast<std::size_t>(j) * W + i];
+                         if (inside && m == 1) {
+                             m = 2;  // count each texel once, however many faces share it
+                             ++hits;
+                         }
+                     });
+        if (hits == 0) continue;
+        texels += hits;
+        if (w.faces.size() < kMaxWarningFaces) w.faces.push_back(g.faces[t]);
+        ++w.face_count;
+        for (int k = 0; k < 3; ++k) {
+            lo = glm::min(lo, g.positions[t * 3 + k]);
+            hi = glm::max(hi, g.positions[t * 3 + k]);
+            centroid += g.positions[t * 3 + k];
+        }
+    }
+    for (int y = changed.y0; y < changed.y1; ++y) {
+        for (int x = changed.x0; x < changed.x1; ++x) {
+            std::uint8_t& m = marks[static_cast<std::size_t>(y) * W + x];
+            if (m == 2) m = 1;
+        }
+    }
+    if (w.face_count == 0) return;
+    centroid /= static_cast<float>(3 * w.face_count);
+    w.texel_count = texels;
+    w.where_min = lo;
+    w.where_max = hi;
+    w.message = std::to_string(texels) + " stamped texels of " + label + " are also used by " +
+                std::to_string(w.face_count) + " faces that were not stamped (mirrored or overlapping UVs), around " +
+                format_point(centroid) + ", within " + format_point(lo) + " to " + format_point(hi) +
+                ": the detail will appear there too";
+    out->push_back(std::move(w));
+}
+
+void report_texel_density(const std::vector<FaceResult>& faces, const std::string& label, int image,
+                          std::vector<Warning>* out) {
+    std::vector<std::pair<float, std::size_t>> v;
+    std::size_t total = 0;
+    for (const FaceResult& f : faces) {
+        v.emplace_back(f.detail_per_texel, f.texels);
+        total += f.texels;
+    }
+    if (total == 0) return;
+    std::sort(v.begin(), v.end());
+    std::size_t acc = 0;
+    float median = v.back().first;
+    for (const auto& [value, n] : v) {
+        acc += n;
+        if (acc * 2 >= total) {
+            median = value;
+            break;
+        }
+    }
+    if (!(median > 2.0f)) return;
+    Warning w;
+    w.kind = WarningKind::LowTexelDensity;
+    w.image = image;
+    w.factor = median;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "the texel density of %s is %.1fx below the detail's: each texel averages about %.1f x %.1f detail "
+                  "pixels, so the detail will blur; a larger target texture (or a smaller detail) would match",
+                  label.c_str(), static_cast<double>(median), static_cast<double>(median), static_cast<double>(median));
+    w.message = buf;
+    out->push_back(std::move(w));
+}
+
+}  // namespace texstitch::detail

@@ -1,0 +1,87 @@
+#include "seam_padding.h"
+
+#include <cstring>
+
+#include "texstitch/types.h"
+
+namespace texstitch::detail {
+
+std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
+                      const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius) {
+    const int W = img.width, H = img.height;
+    if (region.empty()) return 0;
+    // Sources farther than max_radius from the region cannot reach it; competitors for the same
+    // gutter texels lie within 2 * max_radius.
+    const int margin = max_radius < 0 ? -1 : 2 * max_radius + 1;
+    const Rect window = rect_grow(region, margin, W, H);
+    const int ww = window.x1 - window.x0, wh = window.y1 - window.y0;
+    // Per window texel: 0 unclaimed gutter, 1 claimed, 2 covered (a source).
+    std::vector<std::uint8_t> state(static_cast<std::size_t>(ww) * wh, 0);
+    struct Front {
+        std::int32_t index;  // window index
+        std::int32_t from;   // image index of the texel whose value it carries
+        std::int32_t reach;  // remaining radius, or -1 unlimited, or -2 unchanged (claims only)
+    };
+    std::vector<Front> front, next;
+    for (int y = 0; y < wh; ++y) {
+        for (int x = 0; x < ww; ++x) {
+            const std::size_t gi = static_cast<std::size_t>(y + window.y0) * W + (x + window.x0);
+            if (coverage[gi] != 0) state[static_cast<std::size_t>(y) * ww + x] = 2;
+        }
+    }
+    for (int y = 0; y < wh; ++y) {
+        for (int x = 0; x < ww; ++x) {
+            if (state[static_cast<std::size_t>(y) * ww + x] != 2) continue;
+            bool borders_gutter = false;
+            for (int dy = -1; dy <= 1 && !borders_gutter; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= ww || ny >= wh) continue;
+                    if (state[static_cast<std::size_t>(ny) * ww + nx] == 0) {
+                        borders_gutter = true;
+                        break;
+                    }
+                }
+            }
+            if (!borders_gutter) continue;
+            const std::int32_t gi = (y + window.y0) * W + (x + window.x0);
+            const std::uint8_t code = changed[static_cast<std::size_t>(gi)];
+            const std::int32_t reach = code == 0 ? -2 : (code == 255 ? -1 : code - 1);
+            front.push_back({y * ww + x, gi, reach});
+        }
+    }
+    const std::size_t px = pixel_bytes(img);
+    std::uint8_t* pixels = img.pixels.data();
+    std::size_t written = 0;
+    int distance = 0;
+    while (!front.empty() && (max_radius < 0 || distance < max_radius)) {
+        ++distance;
+        next.clear();
+        for (const Front& f : front) {
+            const int x = f.index % ww, y = f.index / ww;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= ww || ny >= wh) continue;
+                    const std::int32_t wi = ny * ww + nx;
+                    if (state[static_cast<std::size_t>(wi)] != 0) continue;
+                    state[static_cast<std::size_t>(wi)] = 1;
+                    std::int32_t reach = f.reach;
+                    if (reach >= 0) reach = reach >= 1 ? reach - 1 : -3;  // -3: out of reach
+                    const int gx = nx + window.x0, gy = ny + window.y0;
+                    const bool in_region = gx >= region.x0 && gx < region.x1 && gy >= region.y0 && gy < region.y1;
+                    if ((f.reach >= 1 || f.reach == -1) && in_region) {
+                        std::memcpy(pixels + (static_cast<std::size_t>(gy) * W + gx) * px,
+                                    pixels + static_cast<std::size_t>(f.from) * px, px);
+                        ++written;
+                    }
+                    next.push_back({wi, f.from, reach < -1 ? -2 : reach});
+                }
+            }
+        }
+        front.swap(next);
+    }
+    return written;
+}
+
+}  // namespace texstitch::detail

@@ -1,0 +1,436 @@
+// The stitch pipeline, in the paper's order (Fig. 6): define the texture cube, locate the affected
+// faces, compute the texel-to-detail correspondence, resample the detail and composite it. Then,
+// beyond the paper: seam padding and the report.
+#include "texstitch/stitch.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+#include "box_projection.h"
+#include "compositing.h"
+#include "detail_sampling.h"
+#include "face_selection.h"
+#include "occlusion.h"
+#include "report.h"
+#include "seam_padding.h"
+#include "stitcher_impl.h"
+#include "uv_raster.h"
+
+namespace texstitch {
+
+using detail::BoxFrame;
+using detail::SelectedFace;
+using detail::UvTriangle;
+
+namespace {
+
+Wrap wrap_s_of(std::uint8_t packed) { return static_cast<Wrap>(packed & 0xF); }
+Wrap wrap_t_of(std::uint8_t packed) { return static_cast<Wrap>(packed >> 4); }
+
+// The stored texel range [lo, hi) that unwrapped texels [i0, i1) land on.
+void stored_range(int i0, int i1, int n, Wrap wrap, int* lo, int* hi) {
+    if (wrap == Wrap::ClampToEdge) {
+        *lo = std::max(i0, 0);
+        *hi = std::min(i1, n);
+        return;
+    }
+    const auto tile = [n](int i) { return i >= 0 ? i / n : -((-i + n - 1) / n); };
+    if (i1 - i0 >= n || tile(i0) != tile(i1 - 1)) {
+        *lo = 0;
+        *hi = n;
+        return;
+    }
+    const int a = detail::wrap_index(i0, n, wrap), b = detail::wrap_index(i1 - 1, n, wrap);
+    *lo = std::min(a, b);
+    *hi = std::max(a, b) + 1;
+}
+
+Rect stored_bounds(const UvTriangle& t, int w, int h, Wrap ws, Wrap wt) {
+    const float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x}) - 1.0f;
+    const float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x}) + 1.0f;
+    const float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y}) - 1.0f;
+    const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y}) + 1.0f;
+    if (!(hi_x - lo_x < 8.0f * w) || !(hi_y - lo_y < 8.0f * h)) return {};
+    Rect r;
+    stored_range(static_cast<int>(std::floor(lo_x)), static_cast<int>(std::ceil(hi_x)), w, ws, &r.x0, &r.x1);
+    stored_range(static_cast<int>(std::floor(lo_y)), static_cast<int>(std::ceil(hi_y)), h, wt, &r.y0, &r.y1);
+    return r.empty() ? Rect{} : r;
+}
+
+UvTriangle uv_triangle(const detail::Geometry& g, int channel, std::uint32_t t, int w, int h) {
+    const glm::vec2* uv = &g.channels[channel].uv[static_cast<std::size_t>(t) * 3];
+    const glm::vec2 scale(static_cast<float>(w), static_cast<float>(h));
+    return detail::make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
+}
+
+// Everything the per-texel loop needs about one face, computed once (step 4: the affine map from
+// texel_xy to box space and to detail pixels).
+struct FaceSetup {
+    std::uint32_t triangle;
+    UvTriangle uv;
+    glm::vec3 box[3];     // corners in box space
+    glm::vec3 normal[3];  // shading normals in box space
+    glm::vec3 geometric;  // unit geometric normal in box space
+    detail::Footprint footprint;
+    Rect bounds;  // stored texels it may touch
+};
+
+float angle_fade(const StitchOptions& o, float cos_start, float cos_end, float cos_theta) {
+    if (!(o.angle_fade_start < o.angle_fade_end)) return 1.0f;
+    if (cos_theta >= cos_start) return 1.0f;
+    if (cos_theta <= cos_end) return 0.0f;
+    const float t = (cos_theta - cos_end) / (cos_start - cos_end);
+    return t * t * (3.0f - 2.0f * t);
+}
+
+}  // namespace
+
+std::string Stitcher::Impl::image_label(int image) const {
+    if (image >= 0 && image < static_cast<int>(image_names.size()) && !image_names[image].empty()) {
+        return "'" + image_names[image] + "'";
+    }
+    return "image " + std::to_string(image);
+}
+
+const std::vector<std::uint8_t>& Stitcher::Impl::coverage(int image) { return state(image).coverage; }
+
+Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
+    ImageState& s = states[static_cast<std::size_t>(image)];
+    if (s.coverage_built) return s;
+    const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
+    const std::size_t count = static_cast<std::size_t>(size.width) * size.height;
+    s.coverage.assign(count, 0);
+    s.changed.assign(count, 0);
+    s.scratch.assign(count, 0);
+    const Rect all{0, 0, size.width, size.height};
+    for (int c = 0; c < kChannelCount; ++c) {
+        const detail::Geometry::ChannelUv& ch = geo.channels[c];
+        if (ch.image.empty()) continue;
+        for (std::size_t t = 0; t < geo.triangle_count; ++t) {
+            if (ch.image[t] != image) continue;
+            const UvTriangle uv = uv_triangle(geo, c, static_cast<std::uint32_t>(t), size.width, size.height);
+            std::uint8_t* cov = s.coverage.data();
+            detail::rasterize_uv(uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]), all, true,
+                                 [&](int i, int j, float, float, float, float, float, bool inside) {
+                                     std::uint8_t& v = cov[static_cast<std::size_t>(j) * size.width + i];
+                                     v = std::max<std::uint8_t>(v, inside ? 2 : 1);
+                                 });
+        }
+    }
+    s.coverage_built = true;
+    return s;
+}
+
+std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer) {
+    std::vector<std::pair<int, Rect>> out;
+    if (!validate_layer(layer.box, layer.options).empty()) return out;
+    const BoxFrame frame = detail::make_box_frame(layer.box);
+    const int channel = static_cast<int>(layer.options.target);
+    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    for (const SelectedFace& f : detail::select_faces(geo, frame, channel)) {
+        if (layer.options.facing && !f.facing) continue;
+        const int image = ch.image[f.triangle];
+        const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
+        const UvTriangle uv = uv_triangle(geo, channel, f.triangle, size.width, size.height);
+        const Rect b = stored_bounds(uv, size.width, size.height, wrap_s_of(ch.wrap[f.triangle]),
+                                     wrap_t_of(ch.wrap[f.triangle]));
+        if (b.empty()) continue;
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == image; });
+        if (it == out.end()) out.emplace_back(image, b);
+        else it->second = rect_union(it->second, b);
+    }
+    for (auto& [image, r] : out) {
+        const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
+        r = rect_grow(r, layer.options.padding, size.width, size.height);
+    }
+    return out;
+}
+
+StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer& layer,
+                                   const std::vector<std::pair<int, Rect>>* clip) {
+    StitchReport report;
+    const StitchOptions& opt = layer.options;
+    report.error = validate_layer(layer.box, opt);
+    if (report.error.empty() && (!layer.detail || layer.detail->levels.empty())) report.error = "the stitch has no detail image";
+    if (report.error.empty() && layer.detail->as_colour != is_colour_channel(opt.target)) {
+        report.error = "the detail was prepared for the wrong kind of channel";
+    }
+    if (!report.error.empty()) return report;
+
+    // Step 1: the texture cube as a projector.
+    const BoxFrame frame = detail::make_box_frame(layer.box);
+    const int channel = static_cast<int>(opt.target);
+    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+
+    // Step 3: the faces inside the cube that use the target channel.
+    std::vector<SelectedFace> selected = detail::select_faces(geo, frame, channel);
+    report.faces_selected = selected.size();
+    for (const SelectedFace& f : selected) report.faces_facing += f.facing ? 1 : 0;
+    if (selected.empty()) {
+        Warning w;
+        w.kind = WarningKind::NothingHit;
+        w.message = std::string("the box touches no face that has a ") + channel_name(opt.target) + " texture";
+        report.warnings.push_back(std::move(w));
+        return report;
+    }
+    if (opt.opacity <= 0.0f) return report;  // stamps nothing: leave every texel as it is
+
+    // The occlusion rule needs the first surface along each ray: every face in the box occludes.
+    detail::DepthMap depth;
+    if (opt.occlusion) {
+        const DetailPyramid::Level& l0 = layer.detail->levels[0];
+        const int resolution = std::clamp(std::max(l0.width, l0.height), 256, 1024);
+        depth = detail::DepthMap(frame, detail::select_faces(geo, frame, -1), resolution);
+    }
+
+    // Group the stamping faces by target image.
+    std::vector<int> image_order;
+    for (const SelectedFace& f : selected) {
+        if (opt.facing && !f.facing) continue;
+        const int image = ch.image[f.triangle];
+        if (std::find(image_order.begin(), image_order.end(), image) == image_order.end()) image_order.push_back(image);
+    }
+
+    const glm::mat3 rot = frame.box_from_world_rotation;
+    const float cos_start = std::cos(glm::radians(opt.angle_fade_start));
+    const float cos_end = std::cos(glm::radians(opt.angle_fade_end));
+    const std::uint8_t code = detail::radius_code(opt.padding);
+    const DetailPyramid& pyr = *layer.detail;
+    const float dw = static_cast<float>(pyr.levels[0].width), dh = static_cast<float>(pyr.levels[0].height);
+
+    for (int image : image_order) {
+        Image& img = images[static_cast<std::size_t>(image)];
+        const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
+        if (img.width != size.width || img.height != size.height || !validate_image(img).empty()) {
+            report.error = image_label(image) + " is not loaded at the size the model declares";
+            return report;
+        }
+        ImageState& st = state(image);
+        const int W = size.width, H = size.height;
+        Rect limit{0, 0, W, H};
+        if (clip) {
+            auto it = std::find_if(clip->begin(), clip->end(), [&](const auto& p) { return p.first == image; });
+            limit = it == clip->end() ? Rect{} : rect_intersection(limit, it->second);
+        }
+
+        // Step 4: per face, the affine maps texel_xy -> box space -> detail pixels.
+        std::vector<FaceSetup> faces;
+        Rect touched;
+        for (const SelectedFace& f : selected) {
+            if ((opt.facing && !f.facing) || ch.image[f.triangle] != image) continue;
+            FaceSetup s;
+            s.triangle = f.triangle;
+            s.uv = uv_triangle(geo, channel, f.triangle, W, H);
+            if (s.uv.degenerate) continue;
+            s.bounds = rect_intersection(
+                stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]), wrap_t_of(ch.wrap[f.triangle])), limit);
+            if (s.bounds.empty()) continue;
+            for (int k = 0; k < 3; ++k) {
+                s.box[k] = f.box[k];
+                s.normal[k] = rot * geo.normals[static_cast<std::size_t>(f.triangle) * 3 + k];
+            }
+            const glm::vec3 gn = glm::cross(s.box[1] - s.box[0], s.box[2] - s.box[0]);
+            const float gl = glm::length(gn);
+            s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
+            const glm::vec3 dldx = s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
+            const glm::vec3 dldy = s.uv.b[0] * s.box[0] + s.uv.b[1] * s.box[1] + s.uv.b[2] * s.box[2];
+            const glm::vec2 dpx(dldx.x / frame.size.x * dw, -dldx.y / frame.size.y * dh);
+            const glm::vec2 dpy(dldy.x / frame.size.x * dw, -dldy.y / frame.size.y * dh);
+            s.footprint = detail::make_footprint(dpx, dpy, static_cast<int>(pyr.levels.size()));
+            touched = rect_union(touched, s.bounds);
+            faces.push_back(s);
+        }
+        if (faces.empty()) continue;
+
+        // Clear this stitch's written-mask where it may write.
+        for (int y = touched.y0; y < touched.y1; ++y) {
+            std::memset(st.scratch.data() + static_cast<std::size_t>(y) * W + touched.x0, 0,
+                        static_cast<std::size_t>(touched.x1 - touched.x0));
+        }
+
+        // Step 5 and 6: resample the detail for every covered texel and composite it. Texels whose
+        // centre lies in a face come first; then border texels that faces only partly cover and
+        // whose centre no face of the model owns, so that island borders show no crack.
+        const bool srgb = is_colour_channel(opt.target) && img.encoding == Encoding::SRGB;
+        const int bands = std::max(1, std::min(threads, (touched.y1 - touched.y0) / 64));
+        std::vector<std::vector<std::uint32_t>> written(static_cast<std::size_t>(bands),
+                                                        std::vector<std::uint32_t>(faces.size(), 0));
+        auto run_band = [&](int band) {
+            const int rows = touched.y1 - touched.y0;
+            const Rect band_rect{touched.x0, touched.y0 + rows * band / bands, touched.x1,
+                                 touched.y0 + rows * (band + 1) / bands};
+            std::uint32_t* counts = written[static_cast<std::size_t>(band)].data();
+            for (int pass = 0; pass < 2; ++pass) {
+                for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+                    const FaceSetup& s = faces[fi];
+                    const Rect r = rect_intersection(s.bounds, band_rect);
+                    if (r.empty()) continue;
+                    const std::uint8_t wrap = ch.wrap[s.triangle];
+                    std::uint32_t count = 0;
+                    detail::rasterize_uv(
+                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, true,
+                        [&](int i, int j, float, float, float w0, float w1, float w2, bool inside) {
+                            if (inside != (pass == 0)) return;
+                            const std::size_t idx = static_cast<std::size_t>(j) * W + i;
+                            if (st.scratch[idx]) return;
+                            if (pass == 1) {
+                                if (st.coverage[idx] != 1) return;
+                                // A border texel's centre lies outside the face: take the face's
+                                // point nearest to it (barycentrics clamped onto the triangle), so
+                                // the stamp continues up to and across the island border.
+                                w0 = std::fmax(w0, 0.0f);
+                                w1 = std::fmax(w1, 0.0f);
+                                w2 = std::fmax(w2, 0.0f);
+                                const float sum = w0 + w1 + w2;
+                                w0 /= sum;
+                                w1 /= sum;
+                                w2 /= sum;
+                            }
+                            const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
+                            if (!frame.contains(p)) return;
+                            float cover = opt.opacity;
+                            if (opt.angle_fade_start < opt.angle_fade_end) {
+                                const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
+                                const float nl = glm::length(n);
+                                cover *= angle_fade(opt, cos_start, cos_end, nl > 0.0f ? n.z / nl : s.geometric.z);
+                            }
+                            if (opt.depth_fade > 0.0f) {
+                                const float from_back = (p.z + frame.half.z) / frame.size.z;
+                                cover *= std::fmin(1.0f, from_back / opt.depth_fade);
+                            }
+                            if (!(cover > 0.0f)) return;
+                            if (opt.occlusion && !depth.visible(p, s.geometric)) return;
+                            const glm::vec2 dst = frame.detail_st(p);
+                            const glm::vec4 sample = detail::sample_detail(pyr, s.footprint, dst.x * dw, dst.y * dh);
+                            if (!detail::composite_texel(img, idx, srgb, opt.blend, sample, cover)) return;
+                            st.scratch[idx] = 1;
+                            st.changed[idx] = std::max(st.changed[idx], code);
+                            ++count;
+                        });
+                    counts[fi] += count;
+                }
+            }
+        };
+        if (bands == 1) {
+            run_band(0);
+        } else {
+            std::vector<std::thread> pool;
+            for (int b = 1; b < bands; ++b) pool.emplace_back(run_band, b);
+            run_band(0);
+            for (std::thread& t : pool) t.join();
+        }
+
+        // Step 7 (beyond the paper): what happened, and what will surprise the artist.
+        ImageReport ir;
+        ir.image = image;
+        std::vector<detail::FaceResult> results;
+        std::vector<std::uint8_t> wrote(faces.size(), 0);
+        for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+            std::size_t n = 0;
+            for (int b = 0; b < bands; ++b) n += written[static_cast<std::size_t>(b)][fi];
+            if (n == 0) continue;
+            wrote[fi] = 1;
+            ir.faces_stamped += 1;
+            ir.texels_written += n;
+            results.push_back({faces[fi].triangle, n, faces[fi].footprint.major});
+        }
+        if (ir.texels_written > 0) {
+            // The changed rect: scan the scratch mask inside the touched rect.
+            Rect changed;
+            for (int y = touched.y0; y < touched.y1; ++y) {
+                const std::uint8_t* row = st.scratch.data() + static_cast<std::size_t>(y) * W;
+                int x0 = -1, x1 = -1;
+                for (int x = touched.x0; x < touched.x1; ++x) {
+                    if (row[x]) {
+                        if (x0 < 0) x0 = x;
+                        x1 = x;
+                    }
+                }
+                if (x0 >= 0) changed = rect_union(changed, Rect{x0, y, x1 + 1, y + 1});
+            }
+            ir.changed = changed;
+            std::vector<std::uint32_t> stamped;
+            for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+                if (wrote[fi]) stamped.push_back(faces[fi].triangle);
+            }
+            detail::report_shared_texels(geo, channel, image, image_label(image), st.scratch, changed, stamped,
+                                         &report.warnings);
+            detail::report_texel_density(results, image_label(image), image, &report.warnings);
+        }
+        report.texels_written += ir.texels_written;
+        report.images.push_back(ir);
+    }
+    if (report.texels_written == 0 && report.faces_selected > 0) {
+        Warning w;
+        w.kind = WarningKind::NothingStamped;
+        w.message = std::to_string(report.faces_selected) + " faces are inside the box but none was stamped" +
+                    (report.faces_facing == 0 && opt.facing ? ": they all face away from the projector" : "");
+        report.warnings.push_back(std::move(w));
+    }
+    return report;
+}
+
+std::size_t Stitcher::Impl::pad(Image& image, int index, const Rect& region) {
+    ImageState& st = state(index);
+    int max_radius = 0;
+    for (int y = region.y0; y < region.y1 && max_radius >= 0; ++y) {
+        const std::uint8_t* row = st.changed.data() + static_cast<std::size_t>(y) * image.width;
+        for (int x = region.x0; x < region.x1; ++x) {
+            if (row[x] == 255) {
+                max_radius = -1;
+                break;
+            }
+            max_radius = std::max(max_radius, row[x] - 1);
+        }
+    }
+    if (max_radius == 0) return 0;
+    return detail::pad_seams(image, st.coverage, st.changed, region, max_radius);
+}
+
+Stitcher::Stitcher(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+    impl_->geo = detail::flatten_scene(scene);
+    impl_->image_names = scene.image_names;
+    impl_->states.resize(scene.image_sizes.size());
+    set_threads(static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+Stitcher::~Stitcher() = default;
+
+void Stitcher::set_threads(int threads) { impl_->threads = std::clamp(threads, 1, 8); }
+
+std::size_t Stitcher::triangle_count() const { return impl_->geo.triangle_count; }
+
+FaceRef Stitcher::face(std::size_t triangle) const { return impl_->geo.faces[triangle]; }
+
+const std::vector<std::uint8_t>& Stitcher::coverage(int image) { return impl_->coverage(image); }
+
+StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<StitchLayer>& layers) {
+    StackReport out;
+    if (images.size() < impl_->geo.image_sizes.size()) images.resize(impl_->geo.image_sizes.size());
+    std::vector<Rect> pad_region(impl_->geo.image_sizes.size());
+    for (Impl::ImageState& s : impl_->states) {
+        if (s.coverage_built) std::fill(s.changed.begin(), s.changed.end(), 0);
+    }
+    for (const StitchLayer& layer : layers) {
+        StitchReport r = impl_->stamp(images, layer, nullptr);
+        for (const ImageReport& ir : r.images) {
+            if (ir.texels_written == 0) continue;
+            const ImageSize size = impl_->geo.image_sizes[static_cast<std::size_t>(ir.image)];
+            Rect& region = pad_region[static_cast<std::size_t>(ir.image)];
+            region = rect_union(region, rect_grow(ir.changed, layer.options.padding, size.width, size.height));
+        }
+        out.stitches.push_back(std::move(r));
+    }
+    for (std::size_t i = 0; i < pad_region.size(); ++i) {
+        if (pad_region[i].empty()) continue;
+        out.texels_padded += impl_->pad(images[i], static_cast<int>(i), pad_region[i]);
+        out.changed_images.push_back(static_cast<int>(i));
+    }
+    return out;
+}
+
+}  // namespace texstitch

@@ -1,0 +1,106 @@
+// Internal: the texels a UV triangle covers in a W x H texture.
+//
+// Coordinates are texel_xy (uv * size): texel (i, j) covers [i, i+1] x [j, j+1] and has its centre
+// at (i + 0.5, j + 0.5). A texel is reported when the triangle overlaps its square at all
+// (conservative coverage), with `centre_inside` telling whether the texel centre itself lies in
+// the triangle (edges included). The barycentrics are those of the texel centre; for border
+// texels they extrapolate the triangle's affine map, which is what makes border texels continue
+// the stamp instead of showing a crack. Wrap modes map the unwrapped texel to the stored one.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "texstitch/stitch.h"
+
+namespace texstitch::detail {
+
+inline int wrap_index(int i, int n, Wrap wrap) {
+    switch (wrap) {
+        case Wrap::Repeat: {
+            const int m = i % n;
+            return m < 0 ? m + n : m;
+        }
+        case Wrap::ClampToEdge: return (i < 0 || i >= n) ? -1 : i;
+        case Wrap::MirroredRepeat: {
+            const int period = 2 * n;
+            int m = i % period;
+            if (m < 0) m += period;
+            return m < n ? m : period - 1 - m;
+        }
+    }
+    return -1;
+}
+
+struct UvTriangle {
+    glm::vec2 xy[3];  // texel_xy
+    // Edge functions w_k(p) = a_k * x + b_k * y + c_k for the edge opposite corner k, scaled so
+    // that w_0 + w_1 + w_2 = 1 (they are the barycentrics). Valid only if !degenerate.
+    float a[3], b[3], c[3];
+    float slack[3];  // conservative offset: how far below 0 w_k may go for a touched square
+    bool degenerate = true;
+};
+
+inline UvTriangle make_uv_triangle(const glm::vec2& p0, const glm::vec2& p1, const glm::vec2& p2) {
+    UvTriangle t;
+    t.xy[0] = p0;
+    t.xy[1] = p1;
+    t.xy[2] = p2;
+    const glm::dvec2 d0(p0), d1(p1), d2(p2);
+    const double area = (d1.x - d0.x) * (d2.y - d0.y) - (d2.x - d0.x) * (d1.y - d0.y);
+    if (!(std::fabs(area) > 1e-12) || !std::isfinite(area)) return t;
+    const glm::vec2* v = t.xy;
+    for (int k = 0; k < 3; ++k) {
+        const glm::dvec2 e0(v[(k + 1) % 3]);
+        const glm::dvec2 e1(v[(k + 2) % 3]);
+        // w_k(p) = cross(e1 - e0, p - e0) / area
+        const double a = -(e1.y - e0.y) / area;
+        const double b = (e1.x - e0.x) / area;
+        const double c = -(a * e0.x + b * e0.y);
+        t.a[k] = static_cast<float>(a);
+        t.b[k] = static_cast<float>(b);
+        t.c[k] = static_cast<float>(c);
+        t.slack[k] = static_cast<float>(0.5 * (std::fabs(a) + std::fabs(b)));
+    }
+    t.degenerate = false;
+    return t;
+}
+
+// Calls f(i, j, x, y, w0, w1, w2, centre_inside) for every texel the triangle touches, where
+// (i, j) is the stored texel, (x, y) the unwrapped texel centre and w the barycentrics there.
+// Only texels inside `clip` (stored coordinates) are visited. Triangles whose bounds span more
+// than `max_tiles` texture tiles along an axis are skipped as broken UVs.
+template <class F>
+void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap wrap_t,
+                  const Rect& clip, bool conservative, F&& f, int max_tiles = 8) {
+    if (t.degenerate) return;
+    float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x});
+    float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x});
+    float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y});
+    float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y});
+    if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height)) return;
+    const int i0 = static_cast<int>(std::floor(lo_x)), i1 = static_cast<int>(std::ceil(hi_x));
+    const int j0 = static_cast<int>(std::floor(lo_y)), j1 = static_cast<int>(std::ceil(hi_y));
+    const float s0 = conservative ? t.slack[0] : 0.0f;
+    const float s1 = conservative ? t.slack[1] : 0.0f;
+    const float s2 = conservative ? t.slack[2] : 0.0f;
+    for (int j = j0; j < j1; ++j) {
+        const int jj = wrap_index(j, height, wrap_t);
+        if (jj < clip.y0 || jj >= clip.y1) continue;
+        const float y = float(j) + 0.5f;
+        const float r0 = t.b[0] * y + t.c[0], r1 = t.b[1] * y + t.c[1], r2 = t.b[2] * y + t.c[2];
+        for (int i = i0; i < i1; ++i) {
+            const float x = float(i) + 0.5f;
+            const float w0 = t.a[0] * x + r0;
+            const float w1 = t.a[1] * x + r1;
+            const float w2 = t.a[2] * x + r2;
+            if (w0 < -s0 || w1 < -s1 || w2 < -s2) continue;
+            const int ii = wrap_index(i, width, wrap_s);
+            if (ii < clip.x0 || ii >= clip.x1) continue;
+            const bool inside = w0 >= 0.0f && w1 >= 0.0f && w2 >= 0.0f;
+            f(ii, jj, x, y, w0, w1, w2, inside);
+        }
+    }
+}
+
+}  // namespace texstitch::detail
