@@ -9,3 +9,15 @@ target_link_libraries(texstitch_test_support PUBLIC texstitch::stitch PRIVATE te
 add_executable(test_stitch stitch/test_projection.cpp stitch/test_stitch.cpp)
 target_link_libraries(test_stitch PRIVATE texstitch_test_support texstitch::stitch GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_stitch PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+add_library(texstitch_cpu_render STATIC support/cpu_render.cpp)
+target_include_directories(texstitch_cpu_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texstitch_cpu_render PUBLIC texstitch::stitch PRIVATE texstitch_warnings)
+
+add_executable(render_view tools/render_view.cpp)
+target_link_libraries(render_view PRIVATE texstitch_cpu_render texstitch::io texstitch_warnings)
+
+add_executable(test_io io/test_image_io.cpp io/test_model.cpp io/test_project.cpp)
+target_compile_definitions(test_io PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
+target_link_libraries(test_io PRIVATE texstitch_test_support texstitch::io nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
+gtest_discover_tests(test_io PROPERTIES LABELS "io" DISCOVERY_TIMEOUT 60)

@@ -408,6 +408,8 @@ FaceRef Stitcher::face(std::size_t triangle) const { return impl_->geo.faces[tri
 
 const std::vector<std::uint8_t>& Stitcher::coverage(int image) { return impl_->coverage(image); }
 
+std::vector<std::pair<int, Rect>> Stitcher::plan(const StitchLayer& layer) { return impl_->plan(layer); }
+
 StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<StitchLayer>& layers) {
     StackReport out;
     if (images.size() < impl_->geo.image_sizes.size()) images.resize(impl_->geo.image_sizes.size());

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "texstitch/types.h"
@@ -131,6 +132,10 @@ public:
     // Texels no layer stamps are left byte-identical. Errors in one layer are reported in its
     // StitchReport::error and that layer is skipped; the others are applied.
     StackReport apply(std::vector<Image>& images, const std::vector<StitchLayer>& layers);
+
+    // The images `layer` would stamp, each with the texel rect it may touch (its seam padding
+    // included). Cheap: face selection only. Lets a caller decode just the textures it needs.
+    std::vector<std::pair<int, Rect>> plan(const StitchLayer& layer);
 
     // The texels of `image` that some triangle covers (1 = partly, 2 = texel centre inside),
     // 0 = gutter. Built on first use and cached. Row-major, image-sized.

@@ -1,0 +1,130 @@
+#include "bake.h"
+
+#include <filesystem>
+#include <map>
+
+#include "texstitch/io/files.h"
+
+namespace fs = std::filesystem;
+
+namespace texstitch::app {
+
+namespace {
+
+struct LoadedImage {
+    Image pixels;
+    io::ImageFileInfo info;
+};
+
+std::string decode_model_image(const io::ModelImage& mi, LoadedImage* out) {
+    if (!mi.path.empty()) return io::read_image(mi.path, &out->pixels, &out->info);
+    return io::read_image(mi.embedded, mi.name, &out->pixels, &out->info);
+}
+
+std::string canonical_dir(const std::string& p) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal().string() : c.string();
+}
+
+}  // namespace
+
+std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result, ExitCode* code) {
+    *code = kExitBadInput;
+    const std::string model_path = io::resolve_path(project, project.model);
+    std::string err = io::load_model(model_path, &result->model);
+    if (!err.empty()) return err;
+    io::Model& model = result->model;
+    result->warnings.insert(result->warnings.end(), model.warnings.begin(), model.warnings.end());
+
+    // Details, each decoded once and prepared for the kind of channel it lands in.
+    std::map<std::pair<std::string, bool>, DetailPyramid> details;
+    std::vector<StitchLayer> layers;
+    for (std::size_t i = 0; i < project.stitches.size(); ++i) {
+        const io::ProjectStitch& s = project.stitches[i];
+        if (!s.visible) continue;
+        const std::string path = io::resolve_path(project, s.detail);
+        const bool colour = is_colour_channel(s.options.target);
+        auto key = std::make_pair(path, colour);
+        if (!details.count(key)) {
+            Image img;
+            io::ImageFileInfo info;
+            err = io::read_image(path, &img, &info);
+            if (!err.empty()) return "stitches[" + std::to_string(i) + "] ('" + s.name + "') detail " + err;
+            DetailPyramid pyramid;
+            err = prepare_detail(img, colour, &pyramid);
+            if (!err.empty()) return path + ": " + err;
+            details.emplace(key, std::move(pyramid));
+        }
+        StitchLayer layer;
+        layer.detail = &details.at(key);
+        layer.box = s.box;
+        layer.options = s.options;
+        layers.push_back(layer);
+        result->stitch_names.push_back(s.name);
+    }
+
+    Stitcher stitcher(model.scene);
+    if (options.threads > 0) stitcher.set_threads(options.threads);
+
+    // Decode only the textures some layer stamps.
+    std::vector<Image> images(model.images.size());
+    std::vector<io::ImageFileInfo> infos(model.images.size());
+    std::vector<bool> loaded(model.images.size(), false);
+    for (const StitchLayer& layer : layers) {
+        for (const auto& [image, rect] : stitcher.plan(layer)) {
+            if (loaded[static_cast<std::size_t>(image)]) continue;
+            LoadedImage li;
+            err = decode_model_image(model.images[static_cast<std::size_t>(image)], &li);
+            if (!err.empty()) return io::file_name(model_path) + ": texture " + err;
+            const ImageSize declared = model.scene.image_sizes[static_cast<std::size_t>(image)];
+            if (li.pixels.width != declared.width || li.pixels.height != declared.height) {
+                return io::file_name(model_path) + ": texture " + model.images[static_cast<std::size_t>(image)].name +
+                       " decodes to a different size than its header says";
+            }
+            images[static_cast<std::size_t>(image)] = std::move(li.pixels);
+            infos[static_cast<std::size_t>(image)] = li.info;
+            loaded[static_cast<std::size_t>(image)] = true;
+        }
+    }
+
+    result->report = stitcher.apply(images, layers);
+    for (std::size_t i = 0; i < result->report.stitches.size(); ++i) {
+        const StitchReport& r = result->report.stitches[i];
+        if (!r.error.empty()) return "stitch '" + result->stitch_names[i] + "': " + r.error;
+    }
+
+    // Where to write, and never over a source unless told to.
+    *code = kExitWriteFailed;
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (!fs::is_directory(options.out_dir, ec)) return options.out_dir + ": cannot create the output folder";
+    const std::string out_dir = canonical_dir(options.out_dir);
+    if (!options.allow_source_dir) {
+        std::vector<std::string> source_dirs = {canonical_dir(fs::path(model_path).parent_path().string())};
+        for (const io::ModelImage& mi : model.images) {
+            if (!mi.path.empty()) source_dirs.push_back(canonical_dir(fs::path(mi.path).parent_path().string()));
+        }
+        for (const std::string& d : source_dirs) {
+            if (d == out_dir) {
+                *code = kExitUsage;
+                return options.out_dir + ": is the folder of the source files; choose another output folder (or pass --allow-source-dir to write there)";
+            }
+        }
+    }
+    for (int image : result->report.changed_images) {
+        const io::ModelImage& mi = model.images[static_cast<std::size_t>(image)];
+        const std::string path = (fs::path(out_dir) / mi.name).string();
+        if (!options.allow_source_dir && !mi.path.empty() && io::same_file(path, mi.path)) {
+            *code = kExitUsage;
+            return path + ": would overwrite a source texture";
+        }
+        err = io::write_image_atomic(path, images[static_cast<std::size_t>(image)], infos[static_cast<std::size_t>(image)]);
+        if (!err.empty()) return err;
+        result->outputs.push_back({image, path});
+    }
+    *code = kExitOk;
+    return {};
+}
+
+}  // namespace texstitch::app

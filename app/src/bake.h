@@ -1,0 +1,45 @@
+// texstitch app: the bake pipeline shared by `texstitch bake` and the editor's Export. Loads a
+// project's model, textures and details, stitches every visible layer in order, and writes each
+// changed texture into the output folder under its original file name.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "texstitch/io/image_io.h"
+#include "texstitch/io/model.h"
+#include "texstitch/io/project.h"
+#include "texstitch/stitch.h"
+
+namespace texstitch::app {
+
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitWriteFailed = 1,  // the inputs were fine but an output could not be written
+    kExitUsage = 2,        // bad command line
+    kExitBadInput = 3,     // a model, image or project file is missing, malformed or invalid
+};
+
+struct BakeOptions {
+    std::string out_dir;
+    bool allow_source_dir = false;  // allow writing into a folder that holds source files
+    int threads = 0;                // 0: the machine's cores
+};
+
+struct BakeOutput {
+    int image = -1;
+    std::string path;  // file written
+};
+
+struct BakeResult {
+    io::Model model;
+    StackReport report;
+    std::vector<std::string> stitch_names;  // per report.stitches entry
+    std::vector<BakeOutput> outputs;
+    std::vector<std::string> warnings;  // loader and project warnings
+};
+
+// Returns "" or a one-line error; *code says which kind of failure it was.
+std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result, ExitCode* code);
+
+}  // namespace texstitch::app

@@ -1,0 +1,15 @@
+# The io layer: files in and out. Models through tinygltf and tinyobjloader, images through
+# OpenImageIO, projects through nlohmann-json. Depends on the stitch module's plain types only.
+add_library(texstitch_io
+  src/files.cpp
+  src/image_io.cpp
+  src/model.cpp
+  src/gltf_loader.cpp
+  src/obj_loader.cpp
+  src/project.cpp)
+add_library(texstitch::io ALIAS texstitch_io)
+target_include_directories(texstitch_io PUBLIC include PRIVATE src)
+target_link_libraries(texstitch_io
+  PUBLIC texstitch::stitch
+  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+          texstitch_warnings)

@@ -1,0 +1,115 @@
+// Wavefront OBJ + MTL into a Scene through tinyobjloader. OBJ has v up in its texture coordinates;
+// they are flipped on load to the contract's top-left origin.
+#include <tiny_obj_loader.h>
+
+#include <filesystem>
+#include <map>
+
+#include "loader_common.h"
+#include "texstitch/io/files.h"
+
+namespace fs = std::filesystem;
+
+namespace texstitch::io {
+
+std::string load_obj(const std::string& path, Model* out, const LoadLimits& limits) {
+    const std::string name = file_name(path);
+    std::error_code ec;
+    if (fs::file_size(path, ec) > limits.max_file_bytes) return name + ": file is larger than the size limit";
+    const std::string dir = fs::path(path).parent_path().string();
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;
+    config.mtl_search_path = dir;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config)) {
+        return name + ": " + first_line(reader.Error().empty() ? "not a valid OBJ file" : reader.Error());
+    }
+    Model model;
+    model.path = path;
+    if (!reader.Warning().empty()) model.warnings.push_back(name + ": " + first_line(reader.Warning()));
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    Scene& scene = model.scene;
+
+    std::map<std::string, int> image_index;
+    auto image_for = [&](const std::string& tex) -> int {
+        if (tex.empty()) return -1;
+        const std::string full = (fs::path(dir) / tex).lexically_normal().string();
+        auto it = image_index.find(full);
+        if (it != image_index.end()) return it->second;
+        ModelImage mi;
+        mi.path = full;
+        mi.name = fs::path(tex).filename().string();
+        mi.used = true;
+        model.images.push_back(mi);
+        const int index = static_cast<int>(model.images.size()) - 1;
+        image_index[full] = index;
+        return index;
+    };
+    for (const tinyobj::material_t& m : reader.GetMaterials()) {
+        Material mat;
+        mat.name = m.name;
+        mat.channels[static_cast<int>(Channel::BaseColor)].image = image_for(m.diffuse_texname);
+        mat.channels[static_cast<int>(Channel::Normal)].image = image_for(!m.normal_texname.empty() ? m.normal_texname : m.bump_texname);
+        mat.channels[static_cast<int>(Channel::Emissive)].image = image_for(m.emissive_texname);
+        scene.materials.push_back(mat);
+    }
+
+    std::uint64_t triangles = 0;
+    bool any_uv = false;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        const tinyobj::mesh_t& mesh = shape.mesh;
+        std::map<int, Primitive> by_material;
+        std::size_t offset = 0;
+        for (std::size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
+            const unsigned fv = mesh.num_face_vertices[f];
+            if (fv != 3) {
+                offset += fv;
+                continue;
+            }
+            int mat_id = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
+            if (mat_id >= static_cast<int>(scene.materials.size())) mat_id = -1;
+            Primitive& prim = by_material[mat_id];
+            if (prim.uv_sets.empty()) {
+                prim.uv_sets.resize(1);
+                prim.material = mat_id;
+                prim.name = "shape '" + shape.name + "'";
+            }
+            for (unsigned k = 0; k < 3; ++k) {
+                const tinyobj::index_t idx = mesh.indices[offset + k];
+                if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) * 3 + 2 >= attrib.vertices.size()) {
+                    return name + ": face " + std::to_string(f) + " of shape '" + shape.name + "' uses a vertex that does not exist";
+                }
+                const auto vi = static_cast<std::size_t>(idx.vertex_index);
+                prim.positions.emplace_back(attrib.vertices[vi * 3], attrib.vertices[vi * 3 + 1], attrib.vertices[vi * 3 + 2]);
+                if (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) * 3 + 2 < attrib.normals.size()) {
+                    const auto ni = static_cast<std::size_t>(idx.normal_index);
+                    prim.normals.emplace_back(attrib.normals[ni * 3], attrib.normals[ni * 3 + 1], attrib.normals[ni * 3 + 2]);
+                }
+                glm::vec2 uv(0.0f);
+                if (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) * 2 + 1 < attrib.texcoords.size()) {
+                    const auto ti = static_cast<std::size_t>(idx.texcoord_index);
+                    uv = {attrib.texcoords[ti * 2], 1.0f - attrib.texcoords[ti * 2 + 1]};
+                    any_uv = true;
+                }
+                prim.uv_sets[0].push_back(uv);
+                prim.indices.push_back(static_cast<std::uint32_t>(prim.positions.size() - 1));
+            }
+            offset += 3;
+        }
+        for (auto& [mat_id, prim] : by_material) {
+            if (prim.normals.size() != prim.positions.size()) prim.normals.clear();
+            triangles += prim.indices.size() / 3;
+            scene.primitives.push_back(std::move(prim));
+        }
+        if (triangles > limits.max_triangles) return name + ": more than " + std::to_string(limits.max_triangles) + " triangles";
+    }
+    if (scene.primitives.empty()) return name + ": the file has no triangle faces";
+    if (!any_uv) return name + ": no face has texture coordinates (vt), so there is no texture to stitch into";
+    std::string err = finish_images(name, &model, limits);
+    if (!err.empty()) return err;
+    *out = std::move(model);
+    return {};
+}
+
+}  // namespace texstitch::io

@@ -1,0 +1,234 @@
+// Model loading: the shared real models, hand-written glTF and OBJ files, and every error path.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "support/scenes.h"
+#include "support/temp_dir.h"
+#include "texstitch/io/files.h"
+#include "texstitch/io/image_io.h"
+#include "texstitch/io/model.h"
+
+namespace texstitch {
+namespace {
+
+using nlohmann::json;
+
+std::size_t triangles(const io::Model& m) {
+    std::size_t n = 0;
+    for (const Primitive& p : m.scene.primitives) n += p.indices.size() / 3;
+    return n;
+}
+
+TEST(model, loads_every_shared_model_with_its_triangles_and_textures) {
+    struct Case {
+        const char* path;
+        std::size_t triangles;
+        std::size_t images;
+    } cases[] = {
+        {"BoxTextured/BoxTextured.gltf", 12, 1},
+        {"Duck/Duck.glb", 4212, 1},
+        {"DamagedHelmet/glTF/DamagedHelmet.gltf", 15452, 5},
+        {"DamagedHelmet/glTF-Binary/DamagedHelmet.glb", 15452, 5},
+        {"CesiumMan/glTF/CesiumMan.gltf", 4672, 1},
+        {"CesiumMan/glTF-Binary/CesiumMan.glb", 4672, 1},
+        {"Avocado/glTF/Avocado.gltf", 682, 3},
+        {"WaterBottle/glTF/WaterBottle.gltf", 4510, 4},
+    };
+    for (const Case& c : cases) {
+        io::Model m;
+        ASSERT_EQ(io::load_model(test::asset(c.path), &m), "") << c.path;
+        EXPECT_EQ(triangles(m), c.triangles) << c.path;
+        EXPECT_EQ(m.images.size(), c.images) << c.path;
+        for (std::size_t i = 0; i < m.images.size(); ++i) {
+            if (m.images[i].used) {
+                EXPECT_GT(m.scene.image_sizes[i].width, 0) << c.path;
+            }
+        }
+    }
+}
+
+TEST(model, node_transforms_and_skins_put_models_in_scene_space) {
+    io::Model m;
+    // BoxTextured's node turns Z-up into Y-up: the unit cube stays centred, [-0.5, 0.5]^3.
+    ASSERT_EQ(io::load_model(test::asset("BoxTextured/BoxTextured.gltf"), &m), "");
+    // CesiumMan stands on the ground along +Y, about 1.5 m tall, in its rest pose.
+    ASSERT_EQ(io::load_model(test::asset("CesiumMan/glTF/CesiumMan.gltf"), &m), "");
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const glm::vec3& p : m.scene.primitives[0].positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    EXPECT_NEAR(lo.y, 0.0f, 0.01f);
+    EXPECT_NEAR(hi.y, 1.5f, 0.05f);
+    // The Avocado's node turns it 180 degrees about Y and it is about 6 cm tall.
+    ASSERT_EQ(io::load_model(test::asset("Avocado/glTF/Avocado.gltf"), &m), "");
+    hi = glm::vec3(-1e9f);
+    for (const glm::vec3& p : m.scene.primitives[0].positions) hi = glm::max(hi, p);
+    EXPECT_NEAR(hi.y, 0.063f, 0.002f);
+}
+
+TEST(model, embedded_images_get_names_of_their_own) {
+    io::Model m;
+    ASSERT_EQ(io::load_model(test::asset("Duck/Duck.glb"), &m), "");
+    ASSERT_EQ(m.images.size(), 1u);
+    EXPECT_TRUE(m.images[0].path.empty());
+    EXPECT_FALSE(m.images[0].embedded.empty());
+    EXPECT_EQ(m.images[0].name, "Duck_image0.png");
+}
+
+// A one-quad glTF written by hand, with data-URI buffers, for the error paths.
+struct TinyGltf {
+    std::vector<float> positions = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, -0.5f, 0.5f, 0, 0.5f, 0.5f, 0};
+    std::vector<float> uvs = {0, 1, 1, 1, 0, 0, 1, 0};
+    std::vector<std::uint16_t> indices = {0, 1, 2, 2, 1, 3};
+    json doc;
+
+    static std::string base64(const std::vector<std::uint8_t>& in) {
+        static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        std::string out;
+        for (std::size_t i = 0; i < in.size(); i += 3) {
+            const std::uint32_t v = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) | (i + 2 < in.size() ? in[i + 2] : 0);
+            out += t[(v >> 18) & 63];
+            out += t[(v >> 12) & 63];
+            out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
+            out += i + 2 < in.size() ? t[v & 63] : '=';
+        }
+        return out;
+    }
+
+    TinyGltf() {
+        std::vector<std::uint8_t> bin(positions.size() * 4 + uvs.size() * 4 + indices.size() * 2);
+        std::memcpy(bin.data(), positions.data(), positions.size() * 4);
+        std::memcpy(bin.data() + 48, uvs.data(), uvs.size() * 4);
+        std::memcpy(bin.data() + 80, indices.data(), indices.size() * 2);
+        std::vector<std::uint8_t> png;
+        io::read_file(test::asset("details/TinyGrid.png"), &png);
+        doc = {
+            {"asset", {{"version", "2.0"}}},
+            {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"meshes", {{{"name", "quad"}, {"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
+            {"materials", {{{"name", "mat"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
+            {"textures", {{{"source", 0}}}},
+            {"images", {{{"uri", "data:image/png;base64," + base64(png)}}}},
+            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+                             {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 32}},
+                             {{"buffer", 0}, {"byteOffset", 80}, {"byteLength", 12}}}},
+            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-0.5, -0.5, 0}}, {"max", {0.5, 0.5, 0}}},
+                           {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+                           {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+        };
+    }
+    std::string write(const test::TempDir& dir, const std::string& name = "tiny.gltf") const {
+        dir.write(name, doc.dump());
+        return dir.file(name);
+    }
+};
+
+TEST(model, hand_written_gltf_with_embedded_buffers_loads) {
+    test::TempDir dir;
+    TinyGltf g;
+    io::Model m;
+    ASSERT_EQ(io::load_model(g.write(dir), &m), "");
+    ASSERT_EQ(m.scene.primitives.size(), 1u);
+    EXPECT_EQ(m.scene.primitives[0].indices.size(), 6u);
+    EXPECT_EQ(m.scene.image_sizes[0].width, 64);
+    EXPECT_EQ(m.images[0].name, "tiny_image0.png");
+}
+
+TEST(model, khr_texture_transform_follows_the_specs_example) {
+    // "This example utilizes only the lower left quadrant of the source image, rotated clockwise 90."
+    test::TempDir dir;
+    TinyGltf g;
+    g.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+        {"KHR_texture_transform", {{"offset", {0, 1}}, {"rotation", 1.57079632679}, {"scale", {0.5, 0.5}}}}};
+    io::Model m;
+    ASSERT_EQ(io::load_model(g.write(dir), &m), "");
+    const glm::mat3& t = m.scene.materials[0].channels[0].uv_transform;
+    for (glm::vec2 uv : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1), glm::vec2(0.3f, 0.7f)}) {
+        const glm::vec3 r = t * glm::vec3(uv, 1.0f);
+        EXPECT_GE(r.x, -1e-5f);
+        EXPECT_LE(r.x, 0.5f + 1e-5f);
+        EXPECT_GE(r.y, 0.5f - 1e-5f);
+        EXPECT_LE(r.y, 1.0f + 1e-5f);
+    }
+}
+
+TEST(model, every_malformed_gltf_gets_a_one_line_error_naming_the_file) {
+    struct Case {
+        const char* what;
+        std::function<void(json&)> corrupt;
+        const char* needle;
+    };
+    const Case cases[] = {
+        {"accessor past the end", [](json& d) { d["accessors"][0]["count"] = 400; }, "past the end"},
+        {"index out of range", [](json& d) { d["accessors"][0]["count"] = 2; d["accessors"][1]["count"] = 2; }, "out of range"},
+        {"missing buffer view", [](json& d) { d["accessors"][1]["bufferView"] = 9; }, "does not exist"},
+        {"node cycle", [](json& d) { d["nodes"] = {{{"mesh", 0}, {"children", {1}}}, {{"children", {0}}}}; }, "node"},
+        {"draco", [](json& d) { d["extensionsRequired"] = {"KHR_draco_mesh_compression"}; d["extensionsUsed"] = {"KHR_draco_mesh_compression"}; }, "Draco"},
+        {"basisu", [](json& d) { d["extensionsRequired"] = {"KHR_texture_basisu"}; d["extensionsUsed"] = {"KHR_texture_basisu"}; }, "KTX2"},
+        {"points", [](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 0; }, "points or lines"},
+        {"no uvs", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0"); }, "TEXCOORD_0"},
+        {"missing image", [](json& d) { d["images"][0]["uri"] = "nowhere.png"; }, "nowhere.png"},
+        {"corrupt image", [](json& d) { d["images"][0]["uri"] = "data:image/png;base64,AAAAAAAA"; }, "texture"},
+        {"bad texture", [](json& d) { d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 7; }, "texture 7"},
+        {"absurd count", [](json& d) { d["accessors"][0]["count"] = 4000000000u; }, "accessor"},
+        {"not json", [](json& d) { d = "nope"; }, "tiny.gltf"},
+    };
+    for (const Case& c : cases) {
+        test::TempDir dir;
+        TinyGltf g;
+        c.corrupt(g.doc);
+        io::Model m;
+        const std::string e = io::load_model(g.write(dir), &m);
+        EXPECT_NE(e, "") << c.what;
+        EXPECT_NE(e.find("tiny.gltf"), std::string::npos) << c.what << ": " << e;
+        EXPECT_NE(e.find(c.needle), std::string::npos) << c.what << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << c.what << ": " << e;
+    }
+}
+
+TEST(model, truncated_and_garbage_glb_files_are_refused) {
+    test::TempDir dir;
+    std::vector<std::uint8_t> glb;
+    ASSERT_EQ(io::read_file(test::asset("Duck/Duck.glb"), &glb), "");
+    for (std::size_t keep : {std::size_t(0), std::size_t(11), std::size_t(100), glb.size() / 2, glb.size() - 1}) {
+        std::vector<std::uint8_t> cut(glb.begin(), glb.begin() + static_cast<std::ptrdiff_t>(keep));
+        dir.write("cut.glb", cut);
+        io::Model m;
+        const std::string e = io::load_model(dir.file("cut.glb"), &m);
+        EXPECT_NE(e.find("cut.glb"), std::string::npos) << keep << ": " << e;
+    }
+    dir.write("x.obj2", std::string("hello"));
+    io::Model m;
+    EXPECT_NE(io::load_model(dir.file("x.obj2"), &m).find("not a model"), std::string::npos);
+    EXPECT_NE(io::load_model(dir.file("absent.gltf"), &m).find("not found"), std::string::npos);
+}
+
+TEST(model, obj_with_mtl_flips_v_and_binds_map_kd) {
+    test::TempDir dir;
+    std::vector<std::uint8_t> png;
+    ASSERT_EQ(io::read_file(test::asset("details/TinyGrid.png"), &png), "");
+    dir.write("grid.png", png);
+    dir.write("quad.mtl", std::string("newmtl skin\nmap_Kd grid.png\n"));
+    dir.write("quad.obj", std::string("mtllib quad.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\nv 0.5 0.5 0\n"
+                                      "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl skin\nf 1/1 2/2 3/3\nf 3/3 2/2 4/4\n"));
+    io::Model m;
+    ASSERT_EQ(io::load_model(dir.file("quad.obj"), &m), "");
+    ASSERT_EQ(m.scene.primitives.size(), 1u);
+    const Primitive& p = m.scene.primitives[0];
+    // The corner at y = -0.5 had vt v = 0 (bottom); in texture space it is v = 1 (bottom row).
+    EXPECT_FLOAT_EQ(p.uv_sets[0][0].y, 1.0f);
+    EXPECT_EQ(m.scene.materials[0].channels[0].image, 0);
+    EXPECT_EQ(m.images[0].name, "grid.png");
+    EXPECT_EQ(m.scene.image_sizes[0].width, 64);
+    dir.write("bad.obj", std::string("v 0 0 0\nf 1 2 3\n"));
+    EXPECT_NE(io::load_model(dir.file("bad.obj"), &m), "");
+}
+
+}  // namespace
+}  // namespace texstitch

@@ -1,0 +1,113 @@
+// The project file: the contract's example, defaults, round trips and every error path.
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
+#include "texstitch/io/project.h"
+
+namespace texstitch {
+namespace {
+
+const char* kContractExample = R"({
+  "version": 1,
+  "model": "models/Duck.gltf",
+  "stitches": [
+    {
+      "name": "tattoo",
+      "detail": "details/tattoo.png",
+      "target": "baseColor",
+      "center": [0.0, 1.2, 0.3],
+      "rotation": [0.0, 0.0, 0.0, 1.0],
+      "size": [0.4, 0.4, 0.2],
+      "opacity": 1.0
+    }
+  ]
+})";
+
+TEST(project, reads_the_contract_example_with_its_defaults) {
+    io::Project p;
+    std::vector<std::string> warnings;
+    ASSERT_EQ(io::parse_project(kContractExample, "shot.json", "/proj", &p, &warnings), "");
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_EQ(p.model, "models/Duck.gltf");
+    ASSERT_EQ(p.stitches.size(), 1u);
+    const io::ProjectStitch& s = p.stitches[0];
+    EXPECT_EQ(s.name, "tattoo");
+    EXPECT_EQ(s.options.target, Channel::BaseColor);
+    EXPECT_FLOAT_EQ(s.box.center.y, 1.2f);
+    EXPECT_FLOAT_EQ(s.box.rotation.w, 1.0f);
+    EXPECT_TRUE(s.options.facing);
+    EXPECT_TRUE(s.options.occlusion);
+    EXPECT_EQ(s.options.blend, BlendMode::Over);
+    EXPECT_EQ(s.options.padding, 16);
+    EXPECT_EQ(io::resolve_path(p, s.detail), "/proj/details/tattoo.png");
+}
+
+TEST(project, saves_and_reloads_every_field) {
+    io::Project p;
+    ASSERT_EQ(io::parse_project(kContractExample, "a.json", "/x", &p, nullptr), "");
+    io::ProjectStitch& s = p.stitches[0];
+    s.options.blend = BlendMode::Multiply;
+    s.options.facing = false;
+    s.options.occlusion = false;
+    s.options.angle_fade_start = 60;
+    s.options.angle_fade_end = 80;
+    s.options.depth_fade = 0.25f;
+    s.options.padding = kPaddingFill;
+    s.options.target = Channel::Emissive;
+    s.visible = false;
+    s.box.rotation = glm::normalize(glm::quat(0.9f, 0.1f, 0.2f, 0.3f));
+    test::TempDir dir;
+    ASSERT_EQ(io::save_project(dir.file("p.json"), p), "");
+    io::Project back;
+    ASSERT_EQ(io::load_project(dir.file("p.json"), &back, nullptr), "");
+    EXPECT_EQ(io::project_to_json(back), io::project_to_json(p));
+    EXPECT_EQ(back.stitches[0].options.padding, kPaddingFill);
+    EXPECT_FALSE(back.stitches[0].visible);
+}
+
+TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
+    struct Case {
+        const char* json;
+        const char* needle;
+    } cases[] = {
+        {"not json", "not valid JSON"},
+        {"[1, 2]", "JSON object"},
+        {R"({"model": "m.gltf"})", "no 'version'"},
+        {R"({"version": 2, "model": "m.gltf"})", "version 2"},
+        {R"({"version": "1", "model": "m.gltf"})", "version must be an integer"},
+        {R"({"version": 1})", "no 'model'"},
+        {R"({"version": 1, "model": 5})", "model must be a string"},
+        {R"({"version": 1, "model": "m", "stitches": {}})", "stitches must be an array"},
+        {R"({"version": 1, "model": "m", "stitches": [{"center": [0,0,0], "size": [1,1,1]}]})", "no 'detail'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0], "size": [1,1,1]}]})", "stitches[0].center must be an array of 3 numbers"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,0,1]}]})", "'size' must be positive"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "rotation": [0,0,0,2]}]})", "unit quaternion"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "target": "albedo"}]})", "stitches[0].target is 'albedo'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "blend": "burn"}]})", "blend is 'burn'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": "full"}]})", "opacity must be a number"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": 3}]})", "'opacity' must lie in [0, 1]"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "facing": 1}]})", "facing must be true or false"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "padding": -3}]})", "padding must be"},
+    };
+    for (const auto& c : cases) {
+        io::Project p;
+        const std::string e = io::parse_project(c.json, "bad.json", "/x", &p, nullptr);
+        EXPECT_NE(e.find("bad.json"), std::string::npos) << c.json << " -> " << e;
+        EXPECT_NE(e.find(c.needle), std::string::npos) << c.json << " -> " << e;
+    }
+    io::Project p;
+    EXPECT_NE(io::load_project("/nonexistent/p.json", &p, nullptr).find("not found"), std::string::npos);
+}
+
+TEST(project, unknown_fields_are_kept_out_but_warned_about) {
+    io::Project p;
+    std::vector<std::string> warnings;
+    ASSERT_EQ(io::parse_project(R"({"version": 1, "model": "m", "colour": 1, "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "sparkle": true}]})",
+                                "w.json", "/x", &p, &warnings),
+              "");
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_NE(warnings[0].find("stitches[0].sparkle"), std::string::npos) << warnings[0];
+}
+
+}  // namespace
+}  // namespace texstitch
