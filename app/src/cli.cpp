@@ -74,6 +74,7 @@ json warning_json(const Warning& w) {
     if (w.kind == WarningKind::SharedTexels) {
         j["faces"] = w.face_count;
         j["texels"] = w.texel_count;
+        j["where"] = {w.where.x, w.where.y, w.where.z};
         j["boundsMin"] = {w.where_min.x, w.where_min.y, w.where_min.z};
         j["boundsMax"] = {w.where_max.x, w.where_max.y, w.where_max.z};
     }

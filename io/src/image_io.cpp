@@ -137,7 +137,12 @@ std::string write_image_atomic(const std::string& path, const Image& image, cons
     if (!out->supports("channelformats") && file_type == OIIO::TypeDesc::UNKNOWN) file_type = OIIO::TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width, image.height, image.channels, file_type);
     if (!like.colour_space.empty()) spec.attribute("oiio:ColorSpace", like.colour_space);
-    if (like.format == "jpeg") spec.attribute("Compression", "jpeg:95");
+    if (like.format == "jpeg") {
+        // Quality 95 without chroma subsampling: 4:2:0 would bleed neighbouring islands' colours
+        // into the stamp's edges.
+        spec.attribute("Compression", "jpeg:95");
+        spec.attribute("jpeg:subsampling", "4:4:4");
+    }
     if (image.channels == 2 || image.channels == 4) {
         spec.alpha_channel = image.channels - 1;
         spec.attribute("oiio:UnassociatedAlpha", 1);

@@ -62,7 +62,9 @@ std::vector<SelectedFace> select_faces(const Geometry& g, const BoxFrame& frame,
         for (int k = 0; k < 3; ++k) f.box[k] = frame.box_from_world(g.positions[t * 3 + k]);
         if (!triangle_overlaps_box(f.box[0], f.box[1], f.box[2], frame.half)) continue;
         const glm::vec3 n = glm::cross(f.box[1] - f.box[0], f.box[2] - f.box[0]);
-        f.facing = n.z > 0.0f;
+        // Edge-on faces (cos < 1e-5) do not face the projector; without the tolerance, transform
+        // round-off decides them either way.
+        f.facing = n.z > 1e-5f * glm::length(n);
         out.push_back(f);
     }
     return out;

@@ -45,10 +45,18 @@ DepthMap::DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occlu
 
 bool DepthMap::visible(const glm::vec3& p, const glm::vec3& n) const {
     if (width_ == 0) return true;
-    const glm::vec2 c = (glm::vec2(p) - origin_) / cell_;
-    const int x = std::clamp(static_cast<int>(std::floor(c.x)), 0, width_ - 1);
-    const int y = std::clamp(static_cast<int>(std::floor(c.y)), 0, height_ - 1);
-    const float d = depth_[static_cast<std::size_t>(y) * width_ + x];
+    // The lowest depth among the 2 x 2 cells around p: near an occluder's edge a point is hidden
+    // only if all of them hide it. Erring this way stamps at most a cell under an edge, where no
+    // one sees it; erring the other way would leave an unstamped crack on a visible surface.
+    const glm::vec2 c = (glm::vec2(p) - origin_) / cell_ - 0.5f;
+    const int x0 = static_cast<int>(std::floor(c.x)), y0 = static_cast<int>(std::floor(c.y));
+    float d = std::numeric_limits<float>::infinity();
+    for (int dy = 0; dy <= 1; ++dy) {
+        for (int dx = 0; dx <= 1; ++dx) {
+            const int x = std::clamp(x0 + dx, 0, width_ - 1), y = std::clamp(y0 + dy, 0, height_ - 1);
+            d = std::min(d, depth_[static_cast<std::size_t>(y) * width_ + x]);
+        }
+    }
     // The surface's own depth may differ from the cell-centre sample by its slope times up to
     // one cell diagonal; tolerate that, plus a small constant for float error.
     const float slope = std::min((std::fabs(n.x) + std::fabs(n.y)) / std::max(std::fabs(n.z), 1e-3f), 50.0f);

@@ -39,15 +39,16 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
         const UvTriangle tri = make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
         std::size_t hits = 0;
         rasterize_uv(tri, W, H, static_cast<Wrap>(ch.wrap[t] & 0xF), static_cast<Wrap>(ch.wrap[t] >> 4), changed,
-                     false, [&](int i, int j, float, float, float, float, float, bool inside) {
+                     0.0f, [&](int i, int j, float, float, float, float, float, bool inside) {
                          std::uint8_t& m = marks[static_cast<std::size_t>(j) * W + i];
-                         if (inside && m == 1) {
+                         if (!inside || (m != 1 && m != 2)) return;
+                         ++hits;
+                         if (m == 1) {
                              m = 2;  // count each texel once, however many faces share it
-                             ++hits;
+                             ++texels;
                          }
                      });
         if (hits == 0) continue;
-        texels += hits;
         if (w.faces.size() < kMaxWarningFaces) w.faces.push_back(g.faces[t]);
         ++w.face_count;
         for (int k = 0; k < 3; ++k) {
@@ -65,6 +66,7 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
     if (w.face_count == 0) return;
     centroid /= static_cast<float>(3 * w.face_count);
     w.texel_count = texels;
+    w.where = centroid;
     w.where_min = lo;
     w.where_max = hi;
     w.message = std::to_string(texels) + " stamped texels of " + label + " are also used by " +

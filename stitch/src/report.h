@@ -14,8 +14,8 @@ struct FaceResult {
     float detail_per_texel;  // footprint major axis, detail pixels per texel
 };
 
-// Faces that use `image` in `channel`, were not stamped, and own (by texel centre) texels this
-// stitch wrote (scratch == 1): mirrored or overlapping UVs, where the detail will appear too.
+// Faces that use `image` in `channel`, were not stamped, and own (by texel centre) texels whose
+// centre a stamped face owns too (scratch == 1): mirrored or overlapping UVs, where the detail will appear too.
 // scratch is used for marking and restored before returning.
 void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
                           std::vector<std::uint8_t>& scratch, const Rect& changed,

@@ -28,6 +28,12 @@ using detail::UvTriangle;
 
 namespace {
 
+// Per-stitch texel marks in ImageState::scratch.
+constexpr std::uint8_t kWritten = 1;  // stamped by the stitch being applied (a face owns its centre)
+constexpr std::uint8_t kDecided = 3;  // centre owned by a stamped face that left it unchanged
+constexpr std::uint8_t kBorder = 4;   // stamped as a border texel (bilinear reach of a face)
+bool is_written(std::uint8_t mark) { return mark == kWritten || mark == kBorder; }
+
 Wrap wrap_s_of(std::uint8_t packed) { return static_cast<Wrap>(packed & 0xF); }
 Wrap wrap_t_of(std::uint8_t packed) { return static_cast<Wrap>(packed >> 4); }
 
@@ -50,10 +56,11 @@ void stored_range(int i0, int i1, int n, Wrap wrap, int* lo, int* hi) {
 }
 
 Rect stored_bounds(const UvTriangle& t, int w, int h, Wrap ws, Wrap wt) {
-    const float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x}) - 1.0f;
-    const float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x}) + 1.0f;
-    const float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y}) - 1.0f;
-    const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y}) + 1.0f;
+    // Two texels beyond the UV bounds: the bilinear border pass reaches one texel further.
+    const float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x}) - 2.0f;
+    const float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x}) + 2.0f;
+    const float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y}) - 2.0f;
+    const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y}) + 2.0f;
     if (!(hi_x - lo_x < 8.0f * w) || !(hi_y - lo_y < 8.0f * h)) return {};
     Rect r;
     stored_range(static_cast<int>(std::floor(lo_x)), static_cast<int>(std::ceil(hi_x)), w, ws, &r.x0, &r.x1);
@@ -114,7 +121,7 @@ Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
             if (ch.image[t] != image) continue;
             const UvTriangle uv = uv_triangle(geo, c, static_cast<std::uint32_t>(t), size.width, size.height);
             std::uint8_t* cov = s.coverage.data();
-            detail::rasterize_uv(uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]), all, true,
+            detail::rasterize_uv(uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]), all, 0.5f,
                                  [&](int i, int j, float, float, float, float, float, bool inside) {
                                      std::uint8_t& v = cov[static_cast<std::size_t>(j) * size.width + i];
                                      v = std::max<std::uint8_t>(v, inside ? 2 : 1);
@@ -253,8 +260,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         }
 
         // Step 5 and 6: resample the detail for every covered texel and composite it. Texels whose
-        // centre lies in a face come first; then border texels that faces only partly cover and
-        // whose centre no face of the model owns, so that island borders show no crack.
+        // centre lies in a stamped face come first; then the border texels that bilinear sampling
+        // inside a stamped face reads (within one texel of it), so island borders show no crack.
         const bool srgb = is_colour_channel(opt.target) && img.encoding == Encoding::SRGB;
         const int bands = std::max(1, std::min(threads, (touched.y1 - touched.y0) / 64));
         std::vector<std::vector<std::uint32_t>> written(static_cast<std::size_t>(bands),
@@ -272,23 +279,22 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     const std::uint8_t wrap = ch.wrap[s.triangle];
                     std::uint32_t count = 0;
                     detail::rasterize_uv(
-                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, true,
-                        [&](int i, int j, float, float, float w0, float w1, float w2, bool inside) {
+                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
+                        [&](int i, int j, float x, float y, float w0, float w1, float w2, bool inside) {
                             if (inside != (pass == 0)) return;
                             const std::size_t idx = static_cast<std::size_t>(j) * W + i;
-                            if (st.scratch[idx]) return;
-                            if (pass == 1) {
-                                if (st.coverage[idx] != 1) return;
-                                // A border texel's centre lies outside the face: take the face's
-                                // point nearest to it (barycentrics clamped onto the triangle), so
-                                // the stamp continues up to and across the island border.
-                                w0 = std::fmax(w0, 0.0f);
-                                w1 = std::fmax(w1, 0.0f);
-                                w2 = std::fmax(w2, 0.0f);
-                                const float sum = w0 + w1 + w2;
-                                w0 /= sum;
-                                w1 /= sum;
-                                w2 /= sum;
+                            // Overlapping (mirrored) UVs give a texel centre several owners:
+                            // the first that stamps it wins; one that declines (outside the box,
+                            // hidden) only keeps the border pass away from it.
+                            if (is_written(st.scratch[idx]) || (pass == 1 && st.scratch[idx] != 0)) return;
+                            if (pass == 0) {
+                                st.scratch[idx] = kDecided;
+                            } else {
+                                // A border texel: its centre lies outside every stamped face, but
+                                // bilinear sampling inside this face reads it. Take the face's
+                                // point nearest to it, so the stamp continues across the island
+                                // border with no crack.
+                                detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
                             }
                             const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
                             if (!frame.contains(p)) return;
@@ -307,7 +313,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                             const glm::vec2 dst = frame.detail_st(p);
                             const glm::vec4 sample = detail::sample_detail(pyr, s.footprint, dst.x * dw, dst.y * dh);
                             if (!detail::composite_texel(img, idx, srgb, opt.blend, sample, cover)) return;
-                            st.scratch[idx] = 1;
+                            st.scratch[idx] = pass == 0 ? kWritten : kBorder;
                             st.changed[idx] = std::max(st.changed[idx], code);
                             ++count;
                         });
@@ -345,7 +351,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 const std::uint8_t* row = st.scratch.data() + static_cast<std::size_t>(y) * W;
                 int x0 = -1, x1 = -1;
                 for (int x = touched.x0; x < touched.x1; ++x) {
-                    if (row[x]) {
+                    if (is_written(row[x])) {
                         if (x0 < 0) x0 = x;
                         x1 = x;
                     }

@@ -18,7 +18,7 @@ struct Stitcher::Impl {
         bool coverage_built = false;
         std::vector<std::uint8_t> coverage;  // 0 gutter, 1 partly covered, 2 centre covered
         std::vector<std::uint8_t> changed;   // seam_padding radius codes, 0 = unchanged
-        std::vector<std::uint8_t> scratch;   // 1 = written by the stitch being applied
+        std::vector<std::uint8_t> scratch;   // per stitch: 1 written, 3 decided unchanged (stitch.cpp)
     };
     std::vector<ImageState> states;
 

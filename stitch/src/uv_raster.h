@@ -1,9 +1,9 @@
 // Internal: the texels a UV triangle covers in a W x H texture.
 //
 // Coordinates are texel_xy (uv * size): texel (i, j) covers [i, i+1] x [j, j+1] and has its centre
-// at (i + 0.5, j + 0.5). A texel is reported when the triangle overlaps its square at all
-// (conservative coverage), with `centre_inside` telling whether the texel centre itself lies in
-// the triangle (edges included). The barycentrics are those of the texel centre; for border
+// at (i + 0.5, j + 0.5). A texel is reported when the triangle comes within `reach` of its centre
+// (per axis), with `centre_inside` telling whether the texel centre itself lies in the triangle
+// (edges included). The barycentrics are those of the texel centre; for border
 // texels they extrapolate the triangle's affine map, which is what makes border texels continue
 // the stamp instead of showing a crack. Wrap modes map the unwrapped texel to the stored one.
 #pragma once
@@ -66,24 +66,50 @@ inline UvTriangle make_uv_triangle(const glm::vec2& p0, const glm::vec2& p1, con
     return t;
 }
 
+// Barycentrics of the point of the triangle nearest to texel_xy point (x, y).
+inline void nearest_barycentrics(const UvTriangle& t, float x, float y, float* w0, float* w1, float* w2) {
+    const glm::vec2 p(x, y);
+    float best = 3.4e38f;
+    float bw[3] = {1.0f, 0.0f, 0.0f};
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;  // edge a-b, opposite corner k
+        const glm::vec2 e = t.xy[b] - t.xy[a];
+        const float len2 = glm::dot(e, e);
+        const float u = len2 > 0.0f ? std::clamp(glm::dot(p - t.xy[a], e) / len2, 0.0f, 1.0f) : 0.0f;
+        const glm::vec2 q = t.xy[a] + u * e;
+        const float d = glm::dot(p - q, p - q);
+        if (d < best) {
+            best = d;
+            bw[k] = 0.0f;
+            bw[a] = 1.0f - u;
+            bw[b] = u;
+        }
+    }
+    *w0 = bw[0];
+    *w1 = bw[1];
+    *w2 = bw[2];
+}
+
 // Calls f(i, j, x, y, w0, w1, w2, centre_inside) for every texel the triangle touches, where
 // (i, j) is the stored texel, (x, y) the unwrapped texel centre and w the barycentrics there.
 // Only texels inside `clip` (stored coordinates) are visited. Triangles whose bounds span more
 // than `max_tiles` texture tiles along an axis are skipped as broken UVs.
+// reach: 0 visits texels whose centre is inside; 0.5 texels whose square the triangle touches
+// (conservative coverage); 1 texels whose bilinear support [c - 1, c + 1] it touches.
 template <class F>
 void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap wrap_t,
-                  const Rect& clip, bool conservative, F&& f, int max_tiles = 8) {
+                  const Rect& clip, float reach, F&& f, int max_tiles = 8) {
     if (t.degenerate) return;
     float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x});
     float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x});
     float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y});
     float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y});
     if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height)) return;
-    const int i0 = static_cast<int>(std::floor(lo_x)), i1 = static_cast<int>(std::ceil(hi_x));
-    const int j0 = static_cast<int>(std::floor(lo_y)), j1 = static_cast<int>(std::ceil(hi_y));
-    const float s0 = conservative ? t.slack[0] : 0.0f;
-    const float s1 = conservative ? t.slack[1] : 0.0f;
-    const float s2 = conservative ? t.slack[2] : 0.0f;
+    const float grow = reach > 0.5f ? reach - 0.5f : 0.0f;
+    const int i0 = static_cast<int>(std::floor(lo_x - grow)), i1 = static_cast<int>(std::ceil(hi_x + grow));
+    const int j0 = static_cast<int>(std::floor(lo_y - grow)), j1 = static_cast<int>(std::ceil(hi_y + grow));
+    const float k = 2.0f * reach;  // slack is the offset for a half-texel square
+    const float s0 = k * t.slack[0], s1 = k * t.slack[1], s2 = k * t.slack[2];
     for (int j = j0; j < j1; ++j) {
         const int jj = wrap_index(j, height, wrap_t);
         if (jj < clip.y0 || jj >= clip.y1) continue;

@@ -75,7 +75,7 @@ TEST(uv_raster, conservative_coverage_includes_partly_covered_texels) {
     // Triangle (0.2, 0.2) - (3.8, 0.2) - (0.2, 3.8) in texel_xy.
     const detail::UvTriangle t = detail::make_uv_triangle({0.2f, 0.2f}, {3.8f, 0.2f}, {0.2f, 3.8f});
     int inside = 0, touched = 0;
-    detail::rasterize_uv(t, 8, 8, Wrap::ClampToEdge, Wrap::ClampToEdge, Rect{0, 0, 8, 8}, true,
+    detail::rasterize_uv(t, 8, 8, Wrap::ClampToEdge, Wrap::ClampToEdge, Rect{0, 0, 8, 8}, 0.5f,
                          [&](int, int, float, float, float, float, float, bool in) {
                              ++touched;
                              inside += in ? 1 : 0;
@@ -90,7 +90,7 @@ TEST(uv_raster, conservative_coverage_includes_partly_covered_texels) {
 TEST(uv_raster, repeat_wraps_a_triangle_shifted_by_one_tile) {
     const detail::UvTriangle t = detail::make_uv_triangle({8.0f, 8.0f}, {16.0f, 8.0f}, {8.0f, 16.0f});
     int min_i = 100, max_i = -1;
-    detail::rasterize_uv(t, 8, 8, Wrap::Repeat, Wrap::Repeat, Rect{0, 0, 8, 8}, false,
+    detail::rasterize_uv(t, 8, 8, Wrap::Repeat, Wrap::Repeat, Rect{0, 0, 8, 8}, 0.0f,
                          [&](int i, int, float, float, float, float, float, bool) {
                              min_i = std::min(min_i, i);
                              max_i = std::max(max_i, i);

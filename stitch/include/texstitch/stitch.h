@@ -70,7 +70,8 @@ struct Warning {
     std::vector<FaceRef> faces;  // at most kMaxWarningFaces
     std::size_t face_count = 0;
     std::size_t texel_count = 0;
-    glm::vec3 where_min{0.0f}, where_max{0.0f};  // scene-space bounds of those faces
+    glm::vec3 where{0.0f};                       // scene-space centroid of those faces
+    glm::vec3 where_min{0.0f}, where_max{0.0f};  // and their bounds
     // LowTexelDensity: detail pixels per target texel, along the footprint's longer axis.
     float factor = 0.0f;
 };
