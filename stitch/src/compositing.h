@@ -23,25 +23,62 @@ inline float blend_channel(BlendMode mode, float dst, float src) {
     return src;
 }
 
-// Composites premultiplied `src` (rgb * a, a) with extra `coverage` into pixel `index`.
-// Returns false (and writes nothing) when the effective coverage is zero.
-inline bool composite_texel(Image& img, std::size_t index, bool srgb, BlendMode mode,
+// One channel of a stored texel as a linear float, and back. T is the storage type.
+template <PixelType T> struct TexelCodec;
+template <> struct TexelCodec<PixelType::U8> {
+    using Stored = std::uint8_t;
+    static float load(Stored v, bool srgb) { return srgb ? srgb8().decode[v] : static_cast<float>(v) * (1.0f / 255.0f); }
+    static Stored store(float l, bool srgb) {
+        if (srgb) return srgb8().encode(l);
+        const float v = l <= 0.0f ? 0.0f : (l >= 1.0f ? 1.0f : l);
+        return static_cast<Stored>(v * 255.0f + 0.5f);
+    }
+};
+template <> struct TexelCodec<PixelType::U16> {
+    using Stored = std::uint16_t;
+    static float load(Stored v, bool srgb) {
+        const float f = static_cast<float>(v) * (1.0f / 65535.0f);
+        return srgb ? srgb_to_linear(f) : f;
+    }
+    static Stored store(float l, bool srgb) {
+        float v = srgb ? linear_to_srgb(std::fmax(l, 0.0f)) : l;
+        v = v <= 0.0f ? 0.0f : (v >= 1.0f ? 1.0f : v);
+        return static_cast<Stored>(v * 65535.0f + 0.5f);
+    }
+};
+template <> struct TexelCodec<PixelType::F32> {
+    using Stored = float;
+    static float load(Stored v, bool srgb) { return srgb ? srgb_to_linear(v) : v; }
+    static Stored store(float l, bool srgb) { return srgb ? linear_to_srgb(std::fmax(l, 0.0f)) : l; }
+};
+
+// Composites premultiplied `src` (rgb * a, a) with extra `coverage` into the texel at `texel`
+// (channels consecutive values of the storage type). Returns false, writing nothing, when the
+// effective coverage is zero.
+#if defined(__GNUC__)
+#define TEXSTITCH_INLINE inline __attribute__((always_inline))
+#else
+#define TEXSTITCH_INLINE inline
+#endif
+
+template <PixelType T>
+TEXSTITCH_INLINE bool composite_texel(typename TexelCodec<T>::Stored* texel, int channels, bool srgb, BlendMode mode,
                             const glm::vec4& src, float coverage) {
+    using Codec = TexelCodec<T>;
     const float a = src.a * coverage;
     if (!(a > 0.0f)) return false;
-    const glm::vec3 straight = glm::vec3(src) / src.a;
-    float dst[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    read_pixel(img, index, srgb, dst);
-    const int n = img.channels;
-    const int colour = (n == 2 || n == 4) ? n - 1 : n;
-    float out[4] = {dst[0], dst[1], dst[2], dst[3]};
+    const float inv = 1.0f / src.a;
+    const int colour = (channels == 2 || channels == 4) ? channels - 1 : channels;
     if (colour == 1) {
-        const float grey = 0.2126f * straight.r + 0.7152f * straight.g + 0.0722f * straight.b;
-        out[0] = dst[0] + (blend_channel(mode, dst[0], grey) - dst[0]) * a;
-    } else {
-        for (int c = 0; c < 3; ++c) out[c] = dst[c] + (blend_channel(mode, dst[c], straight[c]) - dst[c]) * a;
+        const float grey = (0.2126f * src.r + 0.7152f * src.g + 0.0722f * src.b) * inv;
+        const float dst = Codec::load(texel[0], srgb);
+        texel[0] = Codec::store(dst + (blend_channel(mode, dst, grey) - dst) * a, srgb);
+        return true;
     }
-    write_pixel(img, index, srgb, out, colour);
+    for (int c = 0; c < 3; ++c) {
+        const float dst = Codec::load(texel[c], srgb);
+        texel[c] = Codec::store(dst + (blend_channel(mode, dst, src[c] * inv) - dst) * a, srgb);
+    }
     return true;
 }
 

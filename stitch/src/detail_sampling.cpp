@@ -12,13 +12,15 @@ std::string prepare_detail(const Image& img, bool as_colour, DetailPyramid* out)
     if (!problem.empty()) return "detail " + problem;
     DetailPyramid d;
     d.as_colour = as_colour;
-    DetailPyramid::Level base;
-    base.width = img.width;
-    base.height = img.height;
-    base.texels.resize(static_cast<std::size_t>(img.width) * img.height);
     const bool decode = as_colour && img.encoding == Encoding::SRGB;
-    const std::size_t count = base.texels.size();
-    for (std::size_t i = 0; i < count; ++i) {
+    const auto quantise = [](const glm::vec4& v) {
+        const glm::vec4 c = glm::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f;
+        return glm::u16vec4(c);
+    };
+    // Level 0 from the image; each next level a 2 x 2 box filter of the one before (computed in
+    // float from the float level above, so rounding does not accumulate down the chain).
+    std::vector<glm::vec4> level(static_cast<std::size_t>(img.width) * img.height);
+    for (std::size_t i = 0; i < level.size(); ++i) {
         float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
         detail::read_pixel(img, i, decode, v);
         glm::vec4 rgba;
@@ -28,29 +30,34 @@ std::string prepare_detail(const Image& img, bool as_colour, DetailPyramid* out)
             case 3: rgba = {v[0], v[1], v[2], 1.0f}; break;
             default: rgba = {v[0], v[1], v[2], v[3]}; break;
         }
-        rgba.a = std::fmin(std::fmax(rgba.a, 0.0f), 1.0f);
-        base.texels[i] = glm::vec4(glm::vec3(rgba) * rgba.a, rgba.a);
+        rgba = glm::clamp(rgba, 0.0f, 1.0f);
+        level[i] = glm::vec4(glm::vec3(rgba) * rgba.a, rgba.a);
     }
-    d.levels.push_back(std::move(base));
-    // Box-filtered pyramid down to 1x1; odd sizes fold their last row/column into the neighbour.
-    while (d.levels.back().width > 1 || d.levels.back().height > 1) {
-        const DetailPyramid::Level& prev = d.levels.back();
-        DetailPyramid::Level next;
-        next.width = std::max(1, prev.width / 2);
-        next.height = std::max(1, prev.height / 2);
-        next.texels.assign(static_cast<std::size_t>(next.width) * next.height, glm::vec4(0.0f));
-        std::vector<float> weight(next.texels.size(), 0.0f);
-        for (int y = 0; y < prev.height; ++y) {
-            const int ny = std::min(y / 2, next.height - 1);
-            for (int x = 0; x < prev.width; ++x) {
-                const int nx = std::min(x / 2, next.width - 1);
-                const std::size_t ni = static_cast<std::size_t>(ny) * next.width + nx;
-                next.texels[ni] += prev.texels[static_cast<std::size_t>(y) * prev.width + x];
+    int w = img.width, h = img.height;
+    for (;;) {
+        DetailPyramid::Level out_level;
+        out_level.width = w;
+        out_level.height = h;
+        out_level.texels.resize(level.size());
+        for (std::size_t i = 0; i < level.size(); ++i) out_level.texels[i] = quantise(level[i]);
+        d.levels.push_back(std::move(out_level));
+        if (w == 1 && h == 1) break;
+        // Odd sizes fold their last row/column into the neighbour.
+        const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+        std::vector<glm::vec4> next(static_cast<std::size_t>(nw) * nh, glm::vec4(0.0f));
+        std::vector<float> weight(next.size(), 0.0f);
+        for (int y = 0; y < h; ++y) {
+            const int ny = std::min(y / 2, nh - 1);
+            for (int x = 0; x < w; ++x) {
+                const std::size_t ni = static_cast<std::size_t>(ny) * nw + std::min(x / 2, nw - 1);
+                next[ni] += level[static_cast<std::size_t>(y) * w + x];
                 weight[ni] += 1.0f;
             }
         }
-        for (std::size_t i = 0; i < next.texels.size(); ++i) next.texels[i] /= weight[i];
-        d.levels.push_back(std::move(next));
+        for (std::size_t i = 0; i < next.size(); ++i) next[i] /= weight[i];
+        level.swap(next);
+        w = nw;
+        h = nh;
     }
     *out = std::move(d);
     return {};
@@ -88,19 +95,7 @@ Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, int levels) {
 
 namespace {
 
-glm::vec4 bilinear(const DetailPyramid::Level& l, float px, float py) {
-    // Pixel centres at +0.5; clamp to the edge.
-    const float fx = std::fmin(std::fmax(px - 0.5f, 0.0f), static_cast<float>(l.width - 1));
-    const float fy = std::fmin(std::fmax(py - 0.5f, 0.0f), static_cast<float>(l.height - 1));
-    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-    const int x1 = std::min(x0 + 1, l.width - 1), y1 = std::min(y0 + 1, l.height - 1);
-    const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-    const glm::vec4* row0 = l.texels.data() + static_cast<std::size_t>(y0) * l.width;
-    const glm::vec4* row1 = l.texels.data() + static_cast<std::size_t>(y1) * l.width;
-    const glm::vec4 top = row0[x0] + (row0[x1] - row0[x0]) * tx;
-    const glm::vec4 bottom = row1[x0] + (row1[x1] - row1[x0]) * tx;
-    return top + (bottom - top) * ty;
-}
+glm::vec4 bilinear(const DetailPyramid::Level& l, float px, float py) { return bilinear_sample(l, px, py); }
 
 glm::vec4 trilinear(const DetailPyramid& d, float level, float px, float py) {
     const int l0 = static_cast<int>(level);

@@ -9,6 +9,8 @@
 // is area-averaged instead of aliased.
 #pragma once
 
+#include <glm/gtc/type_precision.hpp>
+
 #include "texstitch/stitch.h"
 
 namespace texstitch::detail {
@@ -23,6 +25,24 @@ struct Footprint {
 
 // dst_dx, dst_dy: change of detail pixel coordinates per texel step in x and in y.
 Footprint make_footprint(const glm::vec2& dst_dx, const glm::vec2& dst_dy, int levels);
+
+// Bilinear sample of one level at level-pixel coordinates (pixel centres at +0.5), clamped to
+// the edge. Inline: it is the magnification path of every stamped texel.
+inline glm::vec4 bilinear_sample(const DetailPyramid::Level& l, float px, float py) {
+    float fx = px - 0.5f, fy = py - 0.5f;
+    const float mx = static_cast<float>(l.width - 1), my = static_cast<float>(l.height - 1);
+    fx = fx < 0.0f ? 0.0f : (fx > mx ? mx : fx);
+    fy = fy < 0.0f ? 0.0f : (fy > my ? my : fy);
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+    const int x1 = x0 + 1 < l.width ? x0 + 1 : x0, y1 = y0 + 1 < l.height ? y0 + 1 : y0;
+    const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+    const glm::u16vec4* row0 = l.texels.data() + static_cast<std::size_t>(y0) * l.width;
+    const glm::u16vec4* row1 = l.texels.data() + static_cast<std::size_t>(y1) * l.width;
+    const glm::vec4 a(row0[x0]), b(row0[x1]), c(row1[x0]), d(row1[x1]);
+    const glm::vec4 top = a + (b - a) * tx;
+    const glm::vec4 bottom = c + (d - c) * tx;
+    return (top + (bottom - top) * ty) * (1.0f / 65535.0f);
+}
 
 // Premultiplied sample at detail pixel coordinates (px, py) (pixel centres at +0.5).
 glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, float px, float py);

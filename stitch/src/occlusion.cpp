@@ -9,6 +9,7 @@ namespace texstitch::detail {
 DepthMap::DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution) {
     const float longer = std::max(frame.size.x, frame.size.y);
     cell_ = longer / static_cast<float>(resolution);
+    inv_cell_ = 1.0f / cell_;
     width_ = std::max(1, static_cast<int>(std::ceil(frame.size.x / cell_)));
     height_ = std::max(1, static_cast<int>(std::ceil(frame.size.y / cell_)));
     origin_ = glm::vec2(-frame.half.x, -frame.half.y);
@@ -41,27 +42,23 @@ DepthMap::DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occlu
             }
         }
     }
-}
-
-bool DepthMap::visible(const glm::vec3& p, const glm::vec3& n) const {
-    if (width_ == 0) return true;
-    // The lowest depth among the 2 x 2 cells around p: near an occluder's edge a point is hidden
-    // only if all of them hide it. Erring this way stamps at most a cell under an edge, where no
-    // one sees it; erring the other way would leave an unstamped crack on a visible surface.
-    const glm::vec2 c = (glm::vec2(p) - origin_) / cell_ - 0.5f;
-    const int x0 = static_cast<int>(std::floor(c.x)), y0 = static_cast<int>(std::floor(c.y));
-    float d = std::numeric_limits<float>::infinity();
-    for (int dy = 0; dy <= 1; ++dy) {
-        for (int dx = 0; dx <= 1; ++dx) {
-            const int x = std::clamp(x0 + dx, 0, width_ - 1), y = std::clamp(y0 + dy, 0, height_ - 1);
-            d = std::min(d, depth_[static_cast<std::size_t>(y) * width_ + x]);
+    lenient_.resize(depth_.size());
+    for (int y = 0; y < height_; ++y) {
+        const int y1 = std::min(y + 1, height_ - 1);
+        for (int x = 0; x < width_; ++x) {
+            const int x1 = std::min(x + 1, width_ - 1);
+            lenient_[static_cast<std::size_t>(y) * width_ + x] =
+                std::min(std::min(depth_[static_cast<std::size_t>(y) * width_ + x], depth_[static_cast<std::size_t>(y) * width_ + x1]),
+                         std::min(depth_[static_cast<std::size_t>(y1) * width_ + x], depth_[static_cast<std::size_t>(y1) * width_ + x1]));
         }
     }
+}
+
+float DepthMap::bias(const glm::vec3& n) const {
     // The surface's own depth may differ from the cell-centre sample by its slope times up to
     // one cell diagonal; tolerate that, plus a small constant for float error.
     const float slope = std::min((std::fabs(n.x) + std::fabs(n.y)) / std::max(std::fabs(n.z), 1e-3f), 50.0f);
-    const float bias = cell_ * (1.0f + slope) + depth_range_ * 1e-4f;
-    return p.z >= d - bias;
+    return cell_ * (1.0f + slope) + depth_range_ * 1e-4f;
 }
 
 }  // namespace texstitch::detail

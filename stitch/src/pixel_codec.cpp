@@ -1,5 +1,7 @@
 #include "pixel_codec.h"
 
+#include <cassert>
+
 namespace texstitch::detail {
 
 Srgb8::Srgb8() {
@@ -11,6 +13,15 @@ Srgb8::Srgb8() {
         const double l = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
         threshold[k] = static_cast<float>(l);
     }
+    threshold[255] = 3.4e38f;  // nothing steps past 255
+    int code = 0;
+    for (int b = 0; b < kBuckets; ++b) {
+        const float start = static_cast<float>(b) / static_cast<float>(kBuckets);
+        while (start > threshold[code]) ++code;
+        bucket_code[b] = static_cast<std::uint8_t>(code);
+    }
+    // The encoder steps at most once inside a bucket; check that the curve allows it.
+    for (int b = 0; b + 1 < kBuckets; ++b) assert(bucket_code[b + 1] - bucket_code[b] <= 1);
 }
 
 const Srgb8& srgb8() {

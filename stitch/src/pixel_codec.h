@@ -20,18 +20,18 @@ inline float linear_to_srgb(float l) {
 // Exact 8-bit sRGB codec: decode by table; encode by searching the 255 decision thresholds, so
 // encode(decode(x)) == x for every byte and encode(l) == round(255 * linear_to_srgb(l)).
 struct Srgb8 {
+    static constexpr int kBuckets = 8192;
     float decode[256];
-    float threshold[255];  // linear value at which the code steps from k to k + 1
+    float threshold[256];                // linear value at which the code steps from k to k + 1
+    std::uint8_t bucket_code[kBuckets];  // code at the start of each linear bucket (<= 1 step inside)
     Srgb8();
     std::uint8_t encode(float linear) const {
         if (!(linear > threshold[0])) return 0;  // also catches NaN
-        int lo = 0, hi = 255;                    // invariant: threshold[lo-1] < linear, answer in [lo, hi]
-        while (lo < hi) {
-            const int mid = (lo + hi) / 2;
-            if (linear > threshold[mid]) lo = mid + 1;
-            else hi = mid;
-        }
-        return static_cast<std::uint8_t>(lo);
+        if (linear >= 1.0f) return 255;
+        // The curve is at most 3295 codes per unit steep, so a 1/8192 bucket holds at most one
+        // code step: the bucket's first code, plus one if past its threshold.
+        const int code = bucket_code[static_cast<int>(linear * static_cast<float>(kBuckets))];
+        return static_cast<std::uint8_t>(code + (linear > threshold[code] ? 1 : 0));  // branchless
     }
 };
 const Srgb8& srgb8();

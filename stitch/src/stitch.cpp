@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <thread>
+#include <type_traits>
 
 #include "box_projection.h"
 #include "compositing.h"
@@ -82,6 +83,10 @@ struct FaceSetup {
     glm::vec3 box[3];     // corners in box space
     glm::vec3 normal[3];  // shading normals in box space
     glm::vec3 geometric;  // unit geometric normal in box space
+    // The box-space point of texel_xy (x, y): origin + x * dx + y * dy (affine on the face).
+    glm::vec3 origin, dx, dy;
+    bool inside_box;  // all corners inside, so every point of the face is
+    float bias;       // occlusion bias for its slope
     detail::Footprint footprint;
     Rect bounds;  // stored texels it may touch
 };
@@ -245,6 +250,11 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
             const glm::vec3 dldx = s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
             const glm::vec3 dldy = s.uv.b[0] * s.box[0] + s.uv.b[1] * s.box[1] + s.uv.b[2] * s.box[2];
+            s.origin = s.uv.c[0] * s.box[0] + s.uv.c[1] * s.box[1] + s.uv.c[2] * s.box[2];
+            s.dx = dldx;
+            s.dy = dldy;
+            s.inside_box = frame.contains(s.box[0]) && frame.contains(s.box[1]) && frame.contains(s.box[2]);
+            s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
             const glm::vec2 dpx(dldx.x / frame.size.x * dw, -dldx.y / frame.size.y * dh);
             const glm::vec2 dpy(dldy.x / frame.size.x * dw, -dldy.y / frame.size.y * dh);
             s.footprint = detail::make_footprint(dpx, dpy, static_cast<int>(pyr.levels.size()));
@@ -266,59 +276,85 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         const int bands = std::max(1, std::min(threads, (touched.y1 - touched.y0) / 64));
         std::vector<std::vector<std::uint32_t>> written(static_cast<std::size_t>(bands),
                                                         std::vector<std::uint32_t>(faces.size(), 0));
-        auto run_band = [&](int band) {
+        const bool fades = opt.angle_fade_start < opt.angle_fade_end || opt.depth_fade > 0.0f;
+        auto run_band_typed = [&](int band, auto type_tag) {
+            constexpr PixelType kType = decltype(type_tag)::value;
+            using Stored = typename detail::TexelCodec<kType>::Stored;
+            Stored* texels = reinterpret_cast<Stored*>(img.pixels.data());
+            const int channels = img.channels;
             const int rows = touched.y1 - touched.y0;
             const Rect band_rect{touched.x0, touched.y0 + rows * band / bands, touched.x1,
                                  touched.y0 + rows * (band + 1) / bands};
             std::uint32_t* counts = written[static_cast<std::size_t>(band)].data();
+            std::uint8_t* scratch = st.scratch.data();
+            std::uint8_t* changed = st.changed.data();
             for (int pass = 0; pass < 2; ++pass) {
                 for (std::size_t fi = 0; fi < faces.size(); ++fi) {
                     const FaceSetup& s = faces[fi];
                     const Rect r = rect_intersection(s.bounds, band_rect);
                     if (r.empty()) continue;
                     const std::uint8_t wrap = ch.wrap[s.triangle];
+                    const bool bilinear_only = s.footprint.taps <= 1 && s.footprint.level <= 0.0f;
                     std::uint32_t count = 0;
                     detail::rasterize_uv(
-                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
+                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, pass == 0 ? 0.0f : 1.0f,
                         [&](int i, int j, float x, float y, float w0, float w1, float w2, bool inside) {
                             if (inside != (pass == 0)) return;
                             const std::size_t idx = static_cast<std::size_t>(j) * W + i;
                             // Overlapping (mirrored) UVs give a texel centre several owners:
                             // the first that stamps it wins; one that declines (outside the box,
                             // hidden) only keeps the border pass away from it.
-                            if (is_written(st.scratch[idx]) || (pass == 1 && st.scratch[idx] != 0)) return;
+                            const std::uint8_t mark = scratch[idx];
+                            if (is_written(mark) || (pass == 1 && mark != 0)) return;
+                            glm::vec3 p;
                             if (pass == 0) {
-                                st.scratch[idx] = kDecided;
+                                scratch[idx] = kDecided;
+                                p = s.origin + x * s.dx + y * s.dy;
                             } else {
                                 // A border texel: its centre lies outside every stamped face, but
                                 // bilinear sampling inside this face reads it. Take the face's
                                 // point nearest to it, so the stamp continues across the island
                                 // border with no crack.
                                 detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
+                                p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
                             }
-                            const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
-                            if (!frame.contains(p)) return;
+                            if (!s.inside_box && !frame.contains(p)) return;
                             float cover = opt.opacity;
-                            if (opt.angle_fade_start < opt.angle_fade_end) {
-                                const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
-                                const float nl = glm::length(n);
-                                cover *= angle_fade(opt, cos_start, cos_end, nl > 0.0f ? n.z / nl : s.geometric.z);
+                            if (fades) {
+                                if (opt.angle_fade_start < opt.angle_fade_end) {
+                                    if (pass == 0) detail::barycentrics_at(s.uv, x, y, &w0, &w1, &w2);
+                                    const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
+                                    const float nl = glm::length(n);
+                                    cover *= angle_fade(opt, cos_start, cos_end, nl > 0.0f ? n.z / nl : s.geometric.z);
+                                }
+                                if (opt.depth_fade > 0.0f) {
+                                    const float from_back = (p.z + frame.half.z) / frame.size.z;
+                                    cover *= std::fmin(1.0f, from_back / opt.depth_fade);
+                                }
+                                if (!(cover > 0.0f)) return;
                             }
-                            if (opt.depth_fade > 0.0f) {
-                                const float from_back = (p.z + frame.half.z) / frame.size.z;
-                                cover *= std::fmin(1.0f, from_back / opt.depth_fade);
+                            if (opt.occlusion && !depth.visible(p, s.bias)) return;
+                            const float px = (p.x / frame.size.x + 0.5f) * dw;
+                            const float py = (0.5f - p.y / frame.size.y) * dh;
+                            const glm::vec4 sample = bilinear_only ? detail::bilinear_sample(pyr.levels[0], px, py)
+                                                                   : detail::sample_detail(pyr, s.footprint, px, py);
+                            if (!detail::composite_texel<kType>(texels + idx * static_cast<std::size_t>(channels), channels,
+                                                                srgb, opt.blend, sample, cover)) {
+                                return;
                             }
-                            if (!(cover > 0.0f)) return;
-                            if (opt.occlusion && !depth.visible(p, s.geometric)) return;
-                            const glm::vec2 dst = frame.detail_st(p);
-                            const glm::vec4 sample = detail::sample_detail(pyr, s.footprint, dst.x * dw, dst.y * dh);
-                            if (!detail::composite_texel(img, idx, srgb, opt.blend, sample, cover)) return;
-                            st.scratch[idx] = pass == 0 ? kWritten : kBorder;
-                            st.changed[idx] = std::max(st.changed[idx], code);
+                            scratch[idx] = pass == 0 ? kWritten : kBorder;
+                            changed[idx] = std::max(changed[idx], code);
                             ++count;
                         });
                     counts[fi] += count;
                 }
+            }
+        };
+        auto run_band = [&](int band) {
+            switch (img.type) {
+                case PixelType::U8: run_band_typed(band, std::integral_constant<PixelType, PixelType::U8>{}); break;
+                case PixelType::U16: run_band_typed(band, std::integral_constant<PixelType, PixelType::U16>{}); break;
+                case PixelType::F32: run_band_typed(band, std::integral_constant<PixelType, PixelType::F32>{}); break;
             }
         };
         if (bands == 1) {

@@ -66,6 +66,13 @@ inline UvTriangle make_uv_triangle(const glm::vec2& p0, const glm::vec2& p1, con
     return t;
 }
 
+// Barycentrics at texel_xy point (x, y), extrapolated outside the triangle.
+inline void barycentrics_at(const UvTriangle& t, float x, float y, float* w0, float* w1, float* w2) {
+    *w0 = t.a[0] * x + t.b[0] * y + t.c[0];
+    *w1 = t.a[1] * x + t.b[1] * y + t.c[1];
+    *w2 = t.a[2] * x + t.b[2] * y + t.c[2];
+}
+
 // Barycentrics of the point of the triangle nearest to texel_xy point (x, y).
 inline void nearest_barycentrics(const UvTriangle& t, float x, float y, float* w0, float* w1, float* w2) {
     const glm::vec2 p(x, y);
@@ -108,20 +115,41 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
     const float grow = reach > 0.5f ? reach - 0.5f : 0.0f;
     const int i0 = static_cast<int>(std::floor(lo_x - grow)), i1 = static_cast<int>(std::ceil(hi_x + grow));
     const int j0 = static_cast<int>(std::floor(lo_y - grow)), j1 = static_cast<int>(std::ceil(hi_y + grow));
-    const float k = 2.0f * reach;  // slack is the offset for a half-texel square
-    const float s0 = k * t.slack[0], s1 = k * t.slack[1], s2 = k * t.slack[2];
+    const float scale = 2.0f * reach;  // slack is the offset for a half-texel square
+    const float s0 = scale * t.slack[0], s1 = scale * t.slack[1], s2 = scale * t.slack[2];
     for (int j = j0; j < j1; ++j) {
         const int jj = wrap_index(j, height, wrap_t);
         if (jj < clip.y0 || jj >= clip.y1) continue;
         const float y = float(j) + 0.5f;
-        const float r0 = t.b[0] * y + t.c[0], r1 = t.b[1] * y + t.c[1], r2 = t.b[2] * y + t.c[2];
-        for (int i = i0; i < i1; ++i) {
+        const float r[3] = {t.b[0] * y + t.c[0], t.b[1] * y + t.c[1], t.b[2] * y + t.c[2]};
+        const float sl[3] = {s0, s1, s2};
+        // The span of texel centres x = i + 0.5 where every w_k = a_k x + r_k >= -slack_k.
+        float x_lo = float(i0) + 0.5f, x_hi = float(i1) - 0.5f;
+        bool empty = false;
+        for (int k = 0; k < 3; ++k) {
+            const float bound = -sl[k] - r[k];
+            if (t.a[k] > 0.0f) x_lo = std::max(x_lo, bound / t.a[k]);
+            else if (t.a[k] < 0.0f) x_hi = std::min(x_hi, bound / t.a[k]);
+            else if (0.0f < bound) empty = true;
+        }
+        if (empty || !(x_lo <= x_hi)) continue;
+        // One texel of margin each side against rounding; the exact test below decides.
+        const int first = std::max(i0, static_cast<int>(std::floor(x_lo - 0.5f)) - 1);
+        const int last = std::min(i1 - 1, static_cast<int>(std::ceil(x_hi - 0.5f)) + 1);
+        if (first > last) continue;
+        int ii = wrap_index(first, width, wrap_s);
+        for (int i = first; i <= last; ++i) {
+            if (i != first) {
+                // Stepping the stored column without a division per texel.
+                if (wrap_s == Wrap::Repeat) ii = ii + 1 == width ? 0 : ii + 1;
+                else if (wrap_s == Wrap::ClampToEdge) ii = i < width ? i : -1;
+                else ii = wrap_index(i, width, wrap_s);
+            }
             const float x = float(i) + 0.5f;
-            const float w0 = t.a[0] * x + r0;
-            const float w1 = t.a[1] * x + r1;
-            const float w2 = t.a[2] * x + r2;
+            const float w0 = t.a[0] * x + r[0];
+            const float w1 = t.a[1] * x + r[1];
+            const float w2 = t.a[2] * x + r[2];
             if (w0 < -s0 || w1 < -s1 || w2 < -s2) continue;
-            const int ii = wrap_index(i, width, wrap_s);
             if (ii < clip.x0 || ii >= clip.x1) continue;
             const bool inside = w0 >= 0.0f && w1 >= 0.0f && w2 >= 0.0f;
             f(ii, jj, x, y, w0, w1, w2, inside);

@@ -55,7 +55,9 @@ Baked bake_one(const test::TempDir& out, const std::string& model, const std::st
         EXPECT_EQ(e, "");
         b.baked[i] = b.sources[i];
         const std::string out_path = out.file(m.images[i].name);
-        if (std::filesystem::exists(out_path)) EXPECT_EQ(io::read_image(out_path, &b.baked[i], &info), "");
+        if (std::filesystem::exists(out_path)) {
+            EXPECT_EQ(io::read_image(out_path, &b.baked[i], &info), "");
+        }
     }
     return b;
 }
@@ -96,7 +98,7 @@ Image shrink_detail(const Image& d, int w, int h, std::vector<bool>* opaque) {
             for (int sy = 0; sy < fy; ++sy)
                 for (int sx = 0; sx < fx; ++sx) {
                     const std::uint8_t* p = d.pixels.data() + (static_cast<std::size_t>(y * fy + sy) * d.width + (x * fx + sx)) * d.channels;
-                    for (int c = 0; c < 3; ++c) acc[c] += test::decode_srgb8(p[std::min(c, d.channels - 1)]);
+                    for (int c = 0; c < 3; ++c) acc[c] += static_cast<double>(test::decode_srgb8(p[std::min(c, d.channels - 1)]));
                     if (d.channels == 4 && p[3] != 255) (*opaque)[static_cast<std::size_t>(y) * w + x] = false;
                 }
             for (int c = 0; c < 3; ++c) {

@@ -133,8 +133,8 @@ TEST(detail_sampling, pyramid_is_premultiplied_linear) {
     DetailPyramid p;
     ASSERT_EQ(prepare_detail(d, true, &p), "");
     ASSERT_EQ(p.levels.size(), 3u);
-    EXPECT_NEAR(p.levels[0].texels[0].r, 128.0f / 255.0f, 1e-6f);
-    EXPECT_NEAR(p.levels[2].texels[0].a, 128.0f / 255.0f, 1e-6f);
+    EXPECT_NEAR(p.levels[0].at(0).r, 128.0f / 255.0f, 1.0f / 65535.0f);
+    EXPECT_NEAR(p.levels[2].at(0).a, 128.0f / 255.0f, 1.0f / 65535.0f);
     Image bad = d;
     bad.pixels.pop_back();
     EXPECT_NE(prepare_detail(bad, true, &p), "");

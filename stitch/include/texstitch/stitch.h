@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/gtc/type_precision.hpp>
+
 #include "texstitch/types.h"
 
 namespace texstitch {
@@ -33,12 +35,15 @@ Rect rect_intersection(const Rect& a, const Rect& b);
 Rect rect_grow(const Rect& r, int by, int width, int height);  // clamped to the image
 
 // The detail prepared for sampling: linear light (colour targets) or raw data (data targets),
-// premultiplied by its straight alpha, as a box-filtered mip pyramid, level 0 first.
+// premultiplied by its straight alpha, as a box-filtered mip pyramid, level 0 first. Stored as
+// 16-bit unsigned normalised RGBA (8 bytes a pixel): ample precision for 8- and 16-bit targets,
+// half the memory and bandwidth of floats. Values are clamped to [0, 1].
 struct DetailPyramid {
     struct Level {
         int width = 0;
         int height = 0;
-        std::vector<glm::vec4> texels;  // row-major, row 0 = top of the detail image
+        std::vector<glm::u16vec4> texels;  // row-major, row 0 = top of the detail image
+        glm::vec4 at(std::size_t i) const { return glm::vec4(texels[i]) * (1.0f / 65535.0f); }
     };
     std::vector<Level> levels;
     bool as_colour = true;

@@ -1,0 +1,168 @@
+// The texstitch executable as a pipeline script sees it: exit codes, one-line errors on standard
+// error, --json on standard output, and nothing written next to the sources or half-written.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/temp_dir.h"
+#include "texstitch/io/files.h"
+
+namespace texstitch {
+namespace {
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+Result run(const std::string& args, const test::TempDir& scratch) {
+    const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
+    const std::string cmd = std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream o(out), e(err);
+    std::stringstream so, se;
+    so << o.rdbuf();
+    se << e.rdbuf();
+    r.out = so.str();
+    r.err = se.str();
+    return r;
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+TEST(cli, help_and_usage_errors) {
+    test::TempDir t;
+    Result r = run("--help", t);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("texstitch bake PROJECT.json -o OUT_DIR"), std::string::npos);
+    r = run("bake --help", t);
+    EXPECT_EQ(r.code, 0);
+    r = run("bake", t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    r = run("bake project.json", t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("-o OUT_DIR"), std::string::npos) << r.err;
+    r = run("bake --frobnicate -o x", t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--frobnicate"), std::string::npos);
+    r = run("bake --model m.glb --detail d.png --center 0,0 --size 1,1,1 -o x", t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--center"), std::string::npos);
+    r = run("bake --model m.glb --detail d.png --center 0,0,0 --size 1,nan,1 -o x", t);
+    EXPECT_EQ(r.code, 2);
+    r = run("bake --model m.glb --detail d.png --center 0,0,0 --size 1,0,1 -o x", t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("'size'"), std::string::npos) << r.err;
+}
+
+TEST(cli, bad_inputs_exit_3_with_one_line_naming_the_file) {
+    test::TempDir t;
+    t.write("broken.json", std::string("{ \"version\": 1, "));
+    Result r = run("bake " + q(t.file("broken.json")) + " -o " + q(t.file("out")), t);
+    EXPECT_EQ(r.code, 3);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
+    t.write("v2.json", std::string(R"({"version": 2, "model": "m.glb"})"));
+    r = run("bake " + q(t.file("v2.json")) + " -o " + q(t.file("out")), t);
+    EXPECT_EQ(r.code, 3);
+    EXPECT_NE(r.err.find("version 2"), std::string::npos) << r.err;
+    t.write("nomodel.json", std::string(R"({"version": 1, "model": "absent.glb", "stitches": []})"));
+    r = run("bake " + q(t.file("nomodel.json")) + " -o " + q(t.file("out")), t);
+    EXPECT_EQ(r.code, 3);
+    EXPECT_NE(r.err.find("absent.glb"), std::string::npos) << r.err;
+    r = run("bake --model " + q(test::asset("Duck/Duck.glb")) + " --detail " + q(t.file("nope.png")) +
+                " --center 0,1,0.5 --size 0.5,0.5,0.5 -o " + q(t.file("out")),
+            t);
+    EXPECT_EQ(r.code, 3);
+    EXPECT_NE(r.err.find("nope.png"), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(t.file("out")) && !std::filesystem::is_empty(t.file("out")));
+}
+
+TEST(cli, single_stitch_bake_writes_only_the_changed_texture_with_a_json_summary) {
+    test::TempDir t;
+    const std::string duck = test::asset("Duck/Duck.glb");
+    std::vector<std::uint8_t> before;
+    ASSERT_EQ(io::read_file(duck, &before), "");
+    Result r = run("bake --model " + q(duck) + " --detail " + q(test::asset("details/orientation_F.png")) +
+                    " --center 0.1,0.9,0.5 --size 0.5,0.5,0.8 --name F --json -o " + q(t.file("out")),
+                t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["ok"].get<bool>());
+    ASSERT_EQ(j["stitches"].size(), 1u);
+    EXPECT_EQ(j["stitches"][0]["name"], "F");
+    EXPECT_GT(j["stitches"][0]["texelsWritten"].get<int>(), 100);
+    // The Duck's halves share texels: the summary says so, and where.
+    bool shared = false;
+    for (const auto& w : j["stitches"][0]["warnings"]) shared = shared || w["kind"] == "shared-texels";
+    EXPECT_TRUE(shared);
+    ASSERT_EQ(j["outputs"].size(), 1u);
+    EXPECT_TRUE(std::filesystem::exists(t.file("out/Duck_image0.png")));
+    // Nothing else in the output folder: no temporary files.
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(t.file("out"))) {
+        ++files;
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos);
+    }
+    EXPECT_EQ(files, 1u);
+    // The source is untouched.
+    std::vector<std::uint8_t> after;
+    ASSERT_EQ(io::read_file(duck, &after), "");
+    EXPECT_EQ(before, after);
+}
+
+TEST(cli, project_bake_refuses_the_sources_folder_unless_told) {
+    test::TempDir t;
+    // A project next to copies of BoxTextured's files.
+    for (const char* f : {"BoxTextured.gltf", "BoxTextured0.bin", "CesiumLogoFlat.png"}) {
+        std::filesystem::copy_file(test::asset(std::string("BoxTextured/") + f), t.file(f));
+    }
+    std::filesystem::copy_file(test::asset("details/orientation_F.png"), t.file("F.png"));
+    t.write("shot.json", std::string(R"({"version": 1, "model": "BoxTextured.gltf", "stitches": [
+        {"name": "front", "detail": "F.png", "target": "baseColor", "center": [0, 0, 0.5],
+         "rotation": [0, 0, 0, 1], "size": [1, 1, 0.2], "opacity": 1.0}]})"));
+    std::vector<std::uint8_t> logo;
+    ASSERT_EQ(io::read_file(t.file("CesiumLogoFlat.png"), &logo), "");
+    Result r = run("bake " + q(t.file("shot.json")) + " -o " + q(t.path()), t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("folder of the source files"), std::string::npos) << r.err;
+    std::vector<std::uint8_t> same;
+    ASSERT_EQ(io::read_file(t.file("CesiumLogoFlat.png"), &same), "");
+    EXPECT_EQ(logo, same);
+    r = run("bake " + q(t.file("shot.json")) + " -o " + q(t.file("baked")), t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(t.file("baked/CesiumLogoFlat.png")));
+    EXPECT_NE(r.err.find("warning: stitch 'front'"), std::string::npos) << "the shared-texel warning reaches the artist";
+    r = run("bake " + q(t.file("shot.json")) + " --allow-source-dir -o " + q(t.path()), t);
+    EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST(cli, info_describes_a_model) {
+    test::TempDir t;
+    Result r = run("info --json " + q(test::asset("WaterBottle/glTF/WaterBottle.gltf")), t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["triangles"], 4510);
+    EXPECT_EQ(j["images"].size(), 4u);
+    r = run("info " + q(t.file("none.glb")), t);
+    EXPECT_EQ(r.code, 3);
+}
+
+}  // namespace
+}  // namespace texstitch
