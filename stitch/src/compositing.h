@@ -75,6 +75,11 @@ TEXSTITCH_INLINE bool composite_texel(typename TexelCodec<T>::Stored* texel, int
         texel[0] = Codec::store(dst + (blend_channel(mode, dst, grey) - dst) * a, srgb);
         return true;
     }
+    if (mode == BlendMode::Over && a >= 1.0f) {
+        // Fully covered: the old value does not matter.
+        for (int c = 0; c < 3; ++c) texel[c] = Codec::store(src[c] * inv, srgb);
+        return true;
+    }
     for (int c = 0; c < 3; ++c) {
         const float dst = Codec::load(texel[c], srgb);
         texel[c] = Codec::store(dst + (blend_channel(mode, dst, src[c] * inv) - dst) * a, srgb);

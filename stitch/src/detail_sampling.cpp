@@ -38,7 +38,7 @@ std::string prepare_detail(const Image& img, bool as_colour, DetailPyramid* out)
         DetailPyramid::Level out_level;
         out_level.width = w;
         out_level.height = h;
-        out_level.texels.resize(level.size());
+        out_level.texels.assign(level.size(), glm::u16vec4(0));
         for (std::size_t i = 0; i < level.size(); ++i) out_level.texels[i] = quantise(level[i]);
         d.levels.push_back(std::move(out_level));
         if (w == 1 && h == 1) break;

@@ -6,7 +6,7 @@
 
 namespace texstitch::detail {
 
-DepthMap::DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution) {
+void DepthMap::build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution) {
     const float longer = std::max(frame.size.x, frame.size.y);
     cell_ = longer / static_cast<float>(resolution);
     inv_cell_ = 1.0f / cell_;
@@ -52,6 +52,26 @@ DepthMap::DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occlu
                          std::min(depth_[static_cast<std::size_t>(y1) * width_ + x], depth_[static_cast<std::size_t>(y1) * width_ + x1]));
         }
     }
+}
+
+bool DepthMap::all_visible(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float bias) const {
+    if (width_ == 0) return true;
+    const float lo_x = std::min({a.x, b.x, c.x}), hi_x = std::max({a.x, b.x, c.x});
+    const float lo_y = std::min({a.y, b.y, c.y}), hi_y = std::max({a.y, b.y, c.y});
+    // The cells visible() may consult for any point in those bounds.
+    const int x0 = std::clamp(static_cast<int>(std::floor((lo_x - origin_.x) * inv_cell_ - 0.5f)), 0, width_ - 1);
+    const int x1 = std::clamp(static_cast<int>(std::floor((hi_x - origin_.x) * inv_cell_ - 0.5f)), 0, width_ - 1);
+    const int y0 = std::clamp(static_cast<int>(std::floor((lo_y - origin_.y) * inv_cell_ - 0.5f)), 0, height_ - 1);
+    const int y1 = std::clamp(static_cast<int>(std::floor((hi_y - origin_.y) * inv_cell_ - 0.5f)), 0, height_ - 1);
+    if (static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1) > 4096) return false;  // large: test per texel
+    const float lowest = std::min({a.z, b.z, c.z}) + bias;
+    for (int y = y0; y <= y1; ++y) {
+        const float* row = lenient_.data() + static_cast<std::size_t>(y) * width_;
+        for (int x = x0; x <= x1; ++x) {
+            if (row[x] > lowest) return false;
+        }
+    }
+    return true;
 }
 
 float DepthMap::bias(const glm::vec3& n) const {

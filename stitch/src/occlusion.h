@@ -16,8 +16,10 @@ namespace texstitch::detail {
 class DepthMap {
 public:
     DepthMap() = default;
-    // resolution: cells along the longer box side.
-    DepthMap(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution);
+    // Rasterises the occluders; resolution: cells along the longer box side. Reuses the
+    // object's buffers, so keep one DepthMap across stitches.
+    void build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution);
+    void clear() { width_ = height_ = 0; }
 
     // True if box-space point p on a surface with box-space unit normal n is the first hit.
     bool visible(const glm::vec3& p, const glm::vec3& n) const { return visible(p, bias(n)); }
@@ -25,11 +27,15 @@ public:
     bool visible(const glm::vec3& p, float bias) const {
         if (width_ == 0) return true;
         const float cx = (p.x - origin_.x) * inv_cell_ - 0.5f, cy = (p.y - origin_.y) * inv_cell_ - 0.5f;
-        int x = static_cast<int>(std::floor(cx)), y = static_cast<int>(std::floor(cy));
+        // floor() by truncation: exact for cx > -1, and anything lower clamps to 0 either way.
+        int x = static_cast<int>(cx + 1.0f) - 1, y = static_cast<int>(cy + 1.0f) - 1;
         x = x < 0 ? 0 : (x >= width_ ? width_ - 1 : x);
         y = y < 0 ? 0 : (y >= height_ ? height_ - 1 : y);
         return p.z >= lenient_[static_cast<std::size_t>(y) * width_ + x] - bias;
     }
+    // True if every point of the box-space triangle (a, b, c) passes visible() with `bias`:
+    // the deepest cell under its bounds is no nearer than its lowest corner plus the bias.
+    bool all_visible(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float bias) const;
     // How far behind the depth map a point on a surface with box-space unit normal n may lie and
     // still count as the first hit.
     float bias(const glm::vec3& n) const;

@@ -19,14 +19,12 @@ Srgb8::Srgb8() {
         const float start = static_cast<float>(b) / static_cast<float>(kBuckets);
         while (start > threshold[code]) ++code;
         bucket_code[b] = static_cast<std::uint8_t>(code);
+        bucket_step[b] = threshold[code];
     }
     // The encoder steps at most once inside a bucket; check that the curve allows it.
     for (int b = 0; b + 1 < kBuckets; ++b) assert(bucket_code[b + 1] - bucket_code[b] <= 1);
 }
 
-const Srgb8& srgb8() {
-    static const Srgb8 codec;
-    return codec;
-}
+const Srgb8 kSrgb8;
 
 }  // namespace texstitch::detail

@@ -20,21 +20,27 @@ inline float linear_to_srgb(float l) {
 // Exact 8-bit sRGB codec: decode by table; encode by searching the 255 decision thresholds, so
 // encode(decode(x)) == x for every byte and encode(l) == round(255 * linear_to_srgb(l)).
 struct Srgb8 {
-    static constexpr int kBuckets = 8192;
+    // The curve is at most 255 * 12.92 = 3295 codes per unit steep, so a 1/4096-wide bucket of
+    // linear values holds at most one code step: the bucket's first code, plus one past the
+    // bucket's step threshold. Both tables are indexed by the bucket, so the two loads are
+    // independent and the encode is branchless.
+    static constexpr int kBuckets = 4096;
     float decode[256];
-    float threshold[256];                // linear value at which the code steps from k to k + 1
-    std::uint8_t bucket_code[kBuckets];  // code at the start of each linear bucket (<= 1 step inside)
+    float threshold[256];               // linear value at which the code steps from k to k + 1
+    std::uint8_t bucket_code[kBuckets];  // code at the start of each bucket
+    float bucket_step[kBuckets];         // threshold[bucket_code[b]]
     Srgb8();
     std::uint8_t encode(float linear) const {
-        if (!(linear > threshold[0])) return 0;  // also catches NaN
-        if (linear >= 1.0f) return 255;
-        // The curve is at most 3295 codes per unit steep, so a 1/8192 bucket holds at most one
-        // code step: the bucket's first code, plus one if past its threshold.
-        const int code = bucket_code[static_cast<int>(linear * static_cast<float>(kBuckets))];
-        return static_cast<std::uint8_t>(code + (linear > threshold[code] ? 1 : 0));  // branchless
+        float l = linear > 0.0f ? linear : 0.0f;  // NaN becomes 0
+        l = l < 0.99999994f ? l : 0.99999994f;
+        const int b = static_cast<int>(l * static_cast<float>(kBuckets));
+        return static_cast<std::uint8_t>(bucket_code[b] + (l > bucket_step[b] ? 1 : 0));
     }
 };
-const Srgb8& srgb8();
+
+// The codec's tables, built during static initialisation (no guard on the hot path).
+extern const Srgb8 kSrgb8;
+inline const Srgb8& srgb8() { return kSrgb8; }
 
 // Reads channel values of pixel `index` as floats, 0..1 for integer types; decodes sRGB to
 // linear for the colour channels (not alpha) when `decode_srgb`.

@@ -7,7 +7,8 @@
 namespace texstitch::detail {
 
 std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
-                      const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius) {
+                      const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius,
+                      std::vector<std::uint8_t>* state_buffer) {
     const int W = img.width, H = img.height;
     if (region.empty()) return 0;
     // Sources farther than max_radius from the region cannot reach it; competitors for the same
@@ -15,8 +16,34 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     const int margin = max_radius < 0 ? -1 : 2 * max_radius + 1;
     const Rect window = rect_grow(region, margin, W, H);
     const int ww = window.x1 - window.x0, wh = window.y1 - window.y0;
-    // Per window texel: 0 unclaimed gutter, 1 claimed, 2 covered (a source).
-    std::vector<std::uint8_t> state(static_cast<std::size_t>(ww) * wh, 0);
+    // Per window texel: 0 unclaimed gutter, 1 claimed, 2 covered (a source), 3 a covered texel
+    // next to the gutter (a seed).
+    std::vector<std::uint8_t>& state = *state_buffer;
+    state.resize(static_cast<std::size_t>(ww) * wh);
+    bool any_gutter = false;
+    for (int y = 0; y < wh; ++y) {
+        const std::uint8_t* cov = coverage.data() + static_cast<std::size_t>(y + window.y0) * W + window.x0;
+        std::uint8_t* row = state.data() + static_cast<std::size_t>(y) * ww;
+        for (int x = 0; x < ww; ++x) {
+            row[x] = cov[x] != 0 ? 2 : 0;
+            any_gutter |= cov[x] == 0;
+        }
+    }
+    if (!any_gutter) return 0;
+    // Seeds: the covered neighbours of every gutter texel (the gutter is usually the smaller set).
+    for (int y = 0; y < wh; ++y) {
+        for (int x = 0; x < ww; ++x) {
+            if (state[static_cast<std::size_t>(y) * ww + x] != 0) continue;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= ww || ny >= wh) continue;
+                    std::uint8_t& n = state[static_cast<std::size_t>(ny) * ww + nx];
+                    if (n == 2) n = 3;
+                }
+            }
+        }
+    }
     struct Front {
         std::int32_t index;  // window index
         std::int32_t from;   // image index of the texel whose value it carries
@@ -25,25 +52,9 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     std::vector<Front> front, next;
     for (int y = 0; y < wh; ++y) {
         for (int x = 0; x < ww; ++x) {
-            const std::size_t gi = static_cast<std::size_t>(y + window.y0) * W + (x + window.x0);
-            if (coverage[gi] != 0) state[static_cast<std::size_t>(y) * ww + x] = 2;
-        }
-    }
-    for (int y = 0; y < wh; ++y) {
-        for (int x = 0; x < ww; ++x) {
-            if (state[static_cast<std::size_t>(y) * ww + x] != 2) continue;
-            bool borders_gutter = false;
-            for (int dy = -1; dy <= 1 && !borders_gutter; ++dy) {
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int nx = x + dx, ny = y + dy;
-                    if (nx < 0 || ny < 0 || nx >= ww || ny >= wh) continue;
-                    if (state[static_cast<std::size_t>(ny) * ww + nx] == 0) {
-                        borders_gutter = true;
-                        break;
-                    }
-                }
-            }
-            if (!borders_gutter) continue;
+            std::uint8_t& st = state[static_cast<std::size_t>(y) * ww + x];
+            if (st != 3) continue;
+            st = 2;
             const std::int32_t gi = (y + window.y0) * W + (x + window.x0);
             const std::uint8_t code = changed[static_cast<std::size_t>(gi)];
             const std::int32_t reach = code == 0 ? -2 : (code == 255 ? -1 : code - 1);

@@ -26,6 +26,7 @@ namespace texstitch {
 using detail::BoxFrame;
 using detail::SelectedFace;
 using detail::UvTriangle;
+using detail::FaceSetup;
 
 namespace {
 
@@ -74,22 +75,6 @@ UvTriangle uv_triangle(const detail::Geometry& g, int channel, std::uint32_t t, 
     const glm::vec2 scale(static_cast<float>(w), static_cast<float>(h));
     return detail::make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
 }
-
-// Everything the per-texel loop needs about one face, computed once (step 4: the affine map from
-// texel_xy to box space and to detail pixels).
-struct FaceSetup {
-    std::uint32_t triangle;
-    UvTriangle uv;
-    glm::vec3 box[3];     // corners in box space
-    glm::vec3 normal[3];  // shading normals in box space
-    glm::vec3 geometric;  // unit geometric normal in box space
-    // The box-space point of texel_xy (x, y): origin + x * dx + y * dy (affine on the face).
-    glm::vec3 origin, dx, dy;
-    bool inside_box;  // all corners inside, so every point of the face is
-    float bias;       // occlusion bias for its slope
-    detail::Footprint footprint;
-    Rect bounds;  // stored texels it may touch
-};
 
 float angle_fade(const StitchOptions& o, float cos_start, float cos_end, float cos_theta) {
     if (!(o.angle_fade_start < o.angle_fade_end)) return 1.0f;
@@ -179,7 +164,14 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     const detail::Geometry::ChannelUv& ch = geo.channels[channel];
 
     // Step 3: the faces inside the cube that use the target channel.
-    std::vector<SelectedFace> selected = detail::select_faces(geo, frame, channel);
+    // Every face in the box occludes; those with a texture in the target channel are stamped.
+    std::vector<SelectedFace> in_box = detail::select_faces(geo, frame, -1);
+    std::vector<SelectedFace> selected;
+    if (!ch.image.empty()) {
+        for (const SelectedFace& f : in_box) {
+            if (ch.image[f.triangle] >= 0) selected.push_back(f);
+        }
+    }
     report.faces_selected = selected.size();
     for (const SelectedFace& f : selected) report.faces_facing += f.facing ? 1 : 0;
     if (selected.empty()) {
@@ -192,11 +184,28 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     if (opt.opacity <= 0.0f) return report;  // stamps nothing: leave every texel as it is
 
     // The occlusion rule needs the first surface along each ray: every face in the box occludes.
-    detail::DepthMap depth;
+    detail::DepthMap& depth = depth_map;
+    depth.clear();
     if (opt.occlusion) {
+        // Resolve occlusion about as finely as the stamp lands in texels (no finer than the
+        // detail), at most 1024 cells across: finer cells would only cost time.
         const DetailPyramid::Level& l0 = layer.detail->levels[0];
-        const int resolution = std::clamp(std::max(l0.width, l0.height), 256, 1024);
-        depth = detail::DepthMap(frame, detail::select_faces(geo, frame, -1), resolution);
+        int texels_across = 0;
+        for (const SelectedFace& f : selected) {
+            if (opt.facing && !f.facing) continue;
+            const ImageSize size = geo.image_sizes[static_cast<std::size_t>(ch.image[f.triangle])];
+            const glm::vec2* uv = &ch.uv[static_cast<std::size_t>(f.triangle) * 3];
+            const glm::vec3 span = glm::max(glm::abs(f.box[1] - f.box[0]), glm::abs(f.box[2] - f.box[0]));
+            const glm::vec2 uspan = glm::max(glm::abs(uv[1] - uv[0]), glm::abs(uv[2] - uv[0])) *
+                                    glm::vec2(static_cast<float>(size.width), static_cast<float>(size.height));
+            const float extent = std::max(span.x, span.y);
+            if (extent > 0.0f) {
+                const float per_unit = std::max(uspan.x, uspan.y) / extent;
+                texels_across = std::max(texels_across, static_cast<int>(per_unit * std::max(frame.size.x, frame.size.y)));
+            }
+        }
+        const int resolution = std::clamp(std::min(texels_across, std::max(l0.width, l0.height)), 128, 1024);
+        depth.build(frame, in_box, resolution);
     }
 
     // Group the stamping faces by target image.
@@ -230,7 +239,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         }
 
         // Step 4: per face, the affine maps texel_xy -> box space -> detail pixels.
-        std::vector<FaceSetup> faces;
+        std::vector<FaceSetup>& faces = face_setups;
+        faces.clear();
         Rect touched;
         for (const SelectedFace& f : selected) {
             if ((opt.facing && !f.facing) || ch.image[f.triangle] != image) continue;
@@ -253,8 +263,13 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             s.origin = s.uv.c[0] * s.box[0] + s.uv.c[1] * s.box[1] + s.uv.c[2] * s.box[2];
             s.dx = dldx;
             s.dy = dldy;
+            const glm::vec2 to_px(dw / frame.size.x, -dh / frame.size.y);
+            s.detail_origin = glm::vec2(s.origin) * to_px + glm::vec2(0.5f * dw, 0.5f * dh);
+            s.detail_dx = glm::vec2(dldx) * to_px;
+            s.detail_dy = glm::vec2(dldy) * to_px;
             s.inside_box = frame.contains(s.box[0]) && frame.contains(s.box[1]) && frame.contains(s.box[2]);
             s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
+            s.depth_test = opt.occlusion && !depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
             const glm::vec2 dpx(dldx.x / frame.size.x * dw, -dldx.y / frame.size.y * dh);
             const glm::vec2 dpy(dldy.x / frame.size.x * dw, -dldy.y / frame.size.y * dh);
             s.footprint = detail::make_footprint(dpx, dpy, static_cast<int>(pyr.levels.size()));
@@ -333,9 +348,14 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                                 }
                                 if (!(cover > 0.0f)) return;
                             }
-                            if (opt.occlusion && !depth.visible(p, s.bias)) return;
-                            const float px = (p.x / frame.size.x + 0.5f) * dw;
-                            const float py = (0.5f - p.y / frame.size.y) * dh;
+                            if (s.depth_test && !depth.visible(p, s.bias)) return;
+                            glm::vec2 dp;
+                            if (pass == 0) {
+                                dp = s.detail_origin + x * s.detail_dx + y * s.detail_dy;
+                            } else {
+                                dp = glm::vec2((p.x / frame.size.x + 0.5f) * dw, (0.5f - p.y / frame.size.y) * dh);
+                            }
+                            const float px = dp.x, py = dp.y;
                             const glm::vec4 sample = bilinear_only ? detail::bilinear_sample(pyr.levels[0], px, py)
                                                                    : detail::sample_detail(pyr, s.footprint, px, py);
                             if (!detail::composite_texel<kType>(texels + idx * static_cast<std::size_t>(channels), channels,
@@ -381,20 +401,13 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             results.push_back({faces[fi].triangle, n, faces[fi].footprint.major});
         }
         if (ir.texels_written > 0) {
-            // The changed rect: scan the scratch mask inside the touched rect.
+            // The changed rect: the bounds of the faces that wrote (a texel or two generous).
             Rect changed;
-            for (int y = touched.y0; y < touched.y1; ++y) {
-                const std::uint8_t* row = st.scratch.data() + static_cast<std::size_t>(y) * W;
-                int x0 = -1, x1 = -1;
-                for (int x = touched.x0; x < touched.x1; ++x) {
-                    if (is_written(row[x])) {
-                        if (x0 < 0) x0 = x;
-                        x1 = x;
-                    }
-                }
-                if (x0 >= 0) changed = rect_union(changed, Rect{x0, y, x1 + 1, y + 1});
+            for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+                if (wrote[fi]) changed = rect_union(changed, faces[fi].bounds);
             }
             ir.changed = changed;
+            st.changed_extent = rect_union(st.changed_extent, changed);
             std::vector<std::uint32_t> stamped;
             for (std::size_t fi = 0; fi < faces.size(); ++fi) {
                 if (wrote[fi]) stamped.push_back(faces[fi].triangle);
@@ -430,7 +443,7 @@ std::size_t Stitcher::Impl::pad(Image& image, int index, const Rect& region) {
         }
     }
     if (max_radius == 0) return 0;
-    return detail::pad_seams(image, st.coverage, st.changed, region, max_radius);
+    return detail::pad_seams(image, st.coverage, st.changed, region, max_radius, &pad_state);
 }
 
 Stitcher::Stitcher(const Scene& scene) : impl_(std::make_unique<Impl>()) {
@@ -456,8 +469,15 @@ StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<Stitch
     StackReport out;
     if (images.size() < impl_->geo.image_sizes.size()) images.resize(impl_->geo.image_sizes.size());
     std::vector<Rect> pad_region(impl_->geo.image_sizes.size());
-    for (Impl::ImageState& s : impl_->states) {
-        if (s.coverage_built) std::fill(s.changed.begin(), s.changed.end(), 0);
+    for (std::size_t i = 0; i < impl_->states.size(); ++i) {
+        Impl::ImageState& s = impl_->states[i];
+        if (!s.coverage_built) continue;
+        const Rect& e = s.changed_extent;
+        const int W = impl_->geo.image_sizes[i].width;
+        for (int y = e.y0; y < e.y1; ++y) {
+            std::memset(s.changed.data() + static_cast<std::size_t>(y) * W + e.x0, 0, static_cast<std::size_t>(e.x1 - e.x0));
+        }
+        s.changed_extent = {};
     }
     for (const StitchLayer& layer : layers) {
         StitchReport r = impl_->stamp(images, layer, nullptr);

@@ -4,10 +4,35 @@
 #include <utility>
 #include <vector>
 
+#include "detail_sampling.h"
 #include "geometry.h"
+#include "occlusion.h"
+#include "uv_raster.h"
 #include "texstitch/stitch.h"
 
 namespace texstitch {
+
+namespace detail {
+// Everything the per-texel loop needs about one face, computed once (step 4: the affine map from
+// texel_xy to box space and to detail pixels).
+struct FaceSetup {
+    std::uint32_t triangle;
+    UvTriangle uv;
+    glm::vec3 box[3];     // corners in box space
+    glm::vec3 normal[3];  // shading normals in box space
+    glm::vec3 geometric;  // unit geometric normal in box space
+    // The box-space point of texel_xy (x, y): origin + x * dx + y * dy (affine on the face), and
+    // its detail pixel coordinates: detail_origin + x * detail_dx + y * detail_dy.
+    glm::vec3 origin, dx, dy;
+    glm::vec2 detail_origin, detail_dx, detail_dy;
+    bool inside_box;  // all corners inside, so every point of the face is
+    float bias;       // occlusion bias for its slope
+    bool depth_test;  // some point of it may be hidden: test each texel
+    detail::Footprint footprint;
+    Rect bounds;  // stored texels it may touch
+};
+
+}  // namespace detail
 
 struct Stitcher::Impl {
     detail::Geometry geo;
@@ -19,8 +44,14 @@ struct Stitcher::Impl {
         std::vector<std::uint8_t> coverage;  // 0 gutter, 1 partly covered, 2 centre covered
         std::vector<std::uint8_t> changed;   // seam_padding radius codes, 0 = unchanged
         std::vector<std::uint8_t> scratch;   // per stitch: 1 written, 3 decided unchanged (stitch.cpp)
+        Rect changed_extent;                 // where `changed` may be non-zero
     };
     std::vector<ImageState> states;
+
+    // Buffers reused from stitch to stitch: fresh large allocations cost a page fault per 4 KiB.
+    detail::DepthMap depth_map;
+    std::vector<std::uint8_t> pad_state;
+    std::vector<detail::FaceSetup> face_setups;
 
     const std::vector<std::uint8_t>& coverage(int image);
     ImageState& state(int image);  // coverage built, masks sized
