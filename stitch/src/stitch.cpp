@@ -84,6 +84,54 @@ float angle_fade(const StitchOptions& o, float cos_start, float cos_end, float c
     return t * t * (3.0f - 2.0f * t);
 }
 
+// Flags the faces with a UV edge that is not interior to the stamped region: an edge is interior
+// when stamped faces lie on both sides of it in UV (exact texel_xy endpoints). Mirrored twins have
+// the very same UV triangle, on the same side, so they do not close each other's borders. Only
+// faces with an open edge can own border texels, so only they need the border pass.
+void mark_open_edges(std::vector<FaceSetup>& faces) {
+    struct Edge {
+        std::uint64_t a, b;
+        std::uint32_t face;
+        bool left;  // the face's third corner lies left of a -> b
+        bool operator<(const Edge& o) const { return a != o.a ? a < o.a : b < o.b; }
+    };
+    const auto key = [](const glm::vec2& v) {
+        std::uint32_t x, y;
+        std::memcpy(&x, &v.x, 4);
+        std::memcpy(&y, &v.y, 4);
+        return (static_cast<std::uint64_t>(x) << 32) | y;
+    };
+    std::vector<Edge> edges;
+    edges.reserve(faces.size() * 3);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+        faces[f].open_edges = false;
+        const glm::vec2* v = faces[f].uv.xy;
+        for (int k = 0; k < 3; ++k) {
+            glm::vec2 p = v[k], q = v[(k + 1) % 3];
+            std::uint64_t a = key(p), b = key(q);
+            if (b < a) {
+                std::swap(a, b);
+                std::swap(p, q);
+            }
+            const glm::vec2 c = v[(k + 2) % 3];
+            const float side = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
+            edges.push_back({a, b, static_cast<std::uint32_t>(f), side > 0.0f});
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        bool left = false, right = false;
+        for (; j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b; ++j) {
+            (edges[j].left ? left : right) = true;
+        }
+        if (!(left && right)) {
+            for (std::size_t k = i; k < j; ++k) faces[edges[k].face].open_edges = true;
+        }
+        i = j;
+    }
+}
+
 }  // namespace
 
 std::string Stitcher::Impl::image_label(int image) const {
@@ -277,6 +325,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             faces.push_back(s);
         }
         if (faces.empty()) continue;
+        mark_open_edges(faces);
 
         // Clear this stitch's written-mask where it may write.
         for (int y = touched.y0; y < touched.y1; ++y) {
@@ -303,71 +352,83 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             std::uint32_t* counts = written[static_cast<std::size_t>(band)].data();
             std::uint8_t* scratch = st.scratch.data();
             std::uint8_t* changed = st.changed.data();
-            for (int pass = 0; pass < 2; ++pass) {
-                for (std::size_t fi = 0; fi < faces.size(); ++fi) {
-                    const FaceSetup& s = faces[fi];
-                    const Rect r = rect_intersection(s.bounds, band_rect);
-                    if (r.empty()) continue;
-                    const std::uint8_t wrap = ch.wrap[s.triangle];
-                    const bool bilinear_only = s.footprint.taps <= 1 && s.footprint.level <= 0.0f;
-                    std::uint32_t count = 0;
-                    detail::rasterize_uv(
-                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, pass == 0 ? 0.0f : 1.0f,
-                        [&](int i, int j, float x, float y, float w0, float w1, float w2, bool inside) {
-                            if (inside != (pass == 0)) return;
-                            const std::size_t idx = static_cast<std::size_t>(j) * W + i;
-                            // Overlapping (mirrored) UVs give a texel centre several owners:
-                            // the first that stamps it wins; one that declines (outside the box,
-                            // hidden) only keeps the border pass away from it.
-                            const std::uint8_t mark = scratch[idx];
-                            if (is_written(mark) || (pass == 1 && mark != 0)) return;
-                            glm::vec3 p;
-                            if (pass == 0) {
-                                scratch[idx] = kDecided;
-                                p = s.origin + x * s.dx + y * s.dy;
-                            } else {
-                                // A border texel: its centre lies outside every stamped face, but
-                                // bilinear sampling inside this face reads it. Take the face's
-                                // point nearest to it, so the stamp continues across the island
-                                // border with no crack.
-                                detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
-                                p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
-                            }
-                            if (!s.inside_box && !frame.contains(p)) return;
-                            float cover = opt.opacity;
-                            if (fades) {
-                                if (opt.angle_fade_start < opt.angle_fade_end) {
-                                    if (pass == 0) detail::barycentrics_at(s.uv, x, y, &w0, &w1, &w2);
-                                    const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
-                                    const float nl = glm::length(n);
-                                    cover *= angle_fade(opt, cos_start, cos_end, nl > 0.0f ? n.z / nl : s.geometric.z);
-                                }
-                                if (opt.depth_fade > 0.0f) {
-                                    const float from_back = (p.z + frame.half.z) / frame.size.z;
-                                    cover *= std::fmin(1.0f, from_back / opt.depth_fade);
-                                }
-                                if (!(cover > 0.0f)) return;
-                            }
-                            if (s.depth_test && !depth.visible(p, s.bias)) return;
-                            glm::vec2 dp;
-                            if (pass == 0) {
-                                dp = s.detail_origin + x * s.detail_dx + y * s.detail_dy;
-                            } else {
-                                dp = glm::vec2((p.x / frame.size.x + 0.5f) * dw, (0.5f - p.y / frame.size.y) * dh);
-                            }
-                            const float px = dp.x, py = dp.y;
-                            const glm::vec4 sample = bilinear_only ? detail::bilinear_sample(pyr.levels[0], px, py)
-                                                                   : detail::sample_detail(pyr, s.footprint, px, py);
-                            if (!detail::composite_texel<kType>(texels + idx * static_cast<std::size_t>(channels), channels,
-                                                                srgb, opt.blend, sample, cover)) {
-                                return;
-                            }
-                            scratch[idx] = pass == 0 ? kWritten : kBorder;
-                            changed[idx] = std::max(changed[idx], code);
-                            ++count;
-                        });
-                    counts[fi] += count;
+            // One texel: p is its box-space point, dp its detail pixel, (x, y) its unwrapped
+            // texel_xy centre, w its barycentrics (only read for the angle fade).
+            const auto shade = [&](const FaceSetup& s, bool bilinear_only, std::size_t idx, const glm::vec3& p,
+                                   const glm::vec2& dp, float x, float y, bool border, float w0, float w1,
+                                   float w2) -> bool {
+                if (!s.inside_box && !frame.contains(p)) return false;
+                float cover = opt.opacity;
+                if (fades) {
+                    if (opt.angle_fade_start < opt.angle_fade_end) {
+                        if (!border) detail::barycentrics_at(s.uv, x, y, &w0, &w1, &w2);
+                        const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
+                        const float nl = glm::length(n);
+                        cover *= angle_fade(opt, cos_start, cos_end, nl > 0.0f ? n.z / nl : s.geometric.z);
+                    }
+                    if (opt.depth_fade > 0.0f) {
+                        const float from_back = (p.z + frame.half.z) / frame.size.z;
+                        cover *= std::fmin(1.0f, from_back / opt.depth_fade);
+                    }
+                    if (!(cover > 0.0f)) return false;
                 }
+                if (s.depth_test && !depth.visible(p, s.bias)) return false;
+                const glm::vec4 sample = bilinear_only ? detail::bilinear_sample(pyr.levels[0], dp.x, dp.y)
+                                                       : detail::sample_detail(pyr, s.footprint, dp.x, dp.y);
+                if (!detail::composite_texel<kType>(texels + idx * static_cast<std::size_t>(channels), channels, srgb,
+                                                    opt.blend, sample, cover)) {
+                    return false;
+                }
+                scratch[idx] = border ? kBorder : kWritten;
+                changed[idx] = std::max(changed[idx], code);
+                return true;
+            };
+            // Pass 0: texels whose centre a stamped face owns. Overlapping (mirrored) UVs give a
+            // centre several owners: the first that stamps it wins; one that declines (outside
+            // the box, hidden) only keeps the border pass away from it.
+            for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+                const FaceSetup& s = faces[fi];
+                const Rect r = rect_intersection(s.bounds, band_rect);
+                if (r.empty()) continue;
+                const std::uint8_t wrap = ch.wrap[s.triangle];
+                const bool bilinear_only = s.footprint.taps <= 1 && s.footprint.level <= 0.0f;
+                std::uint32_t count = 0;
+                detail::for_each_centre_span(
+                    s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, [&](int jj, int ii, int n, float x, float y) {
+                        std::size_t idx = static_cast<std::size_t>(jj) * W + static_cast<std::size_t>(ii);
+                        glm::vec3 p = s.origin + x * s.dx + y * s.dy;
+                        glm::vec2 dp = s.detail_origin + x * s.detail_dx + y * s.detail_dy;
+                        for (int k = 0; k < n; ++k, ++idx, x += 1.0f, p += s.dx, dp += s.detail_dx) {
+                            if (is_written(scratch[idx])) continue;
+                            scratch[idx] = kDecided;
+                            count += shade(s, bilinear_only, idx, p, dp, x, y, false, 0.0f, 0.0f, 0.0f) ? 1 : 0;
+                        }
+                    });
+                counts[fi] += count;
+            }
+            // Pass 1: border texels, whose centre lies outside every stamped face but which
+            // bilinear sampling inside a face reads. Each takes the face's nearest point, so the
+            // stamp continues across the island border with no crack.
+            for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+                const FaceSetup& s = faces[fi];
+                if (!s.open_edges) continue;
+                const Rect r = rect_intersection(s.bounds, band_rect);
+                if (r.empty()) continue;
+                const std::uint8_t wrap = ch.wrap[s.triangle];
+                const bool bilinear_only = s.footprint.taps <= 1 && s.footprint.level <= 0.0f;
+                std::uint32_t count = 0;
+                detail::rasterize_uv(
+                    s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
+                    [&](int i, int j, float x, float y, float w0, float w1, float w2, bool inside) {
+                        if (inside) return;
+                        const std::size_t idx = static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i);
+                        if (scratch[idx] != 0) return;
+                        detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
+                        const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
+                        const glm::vec2 dp((p.x / frame.size.x + 0.5f) * dw, (0.5f - p.y / frame.size.y) * dh);
+                        count += shade(s, bilinear_only, idx, p, dp, x, y, true, w0, w1, w2) ? 1 : 0;
+                    });
+                counts[fi] += count;
             }
         };
         auto run_band = [&](int band) {

@@ -28,6 +28,7 @@ struct FaceSetup {
     bool inside_box;  // all corners inside, so every point of the face is
     float bias;       // occlusion bias for its slope
     bool depth_test;  // some point of it may be hidden: test each texel
+    bool open_edges;  // a UV edge not shared with another stamped face: border texels may need it
     detail::Footprint footprint;
     Rect bounds;  // stored texels it may touch
 };

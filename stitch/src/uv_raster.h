@@ -157,4 +157,63 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
     }
 }
 
+// Calls f(jj, ii, n, x, y) for every run of texels whose centres lie inside the triangle (edges
+// included, decided exactly per texel like rasterize_uv with reach 0): n stored texels (ii, jj) to
+// (ii + n - 1, jj), the first at unwrapped centre (x, y), inside `clip`. Along a run the texel
+// centre steps by one in x, so callers can advance affine quantities by additions.
+template <class F>
+void for_each_centre_span(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap wrap_t, const Rect& clip,
+                          F&& f, int max_tiles = 8) {
+    if (t.degenerate) return;
+    const float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x});
+    const float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x});
+    const float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y});
+    const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y});
+    if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height)) return;
+    const int i0 = static_cast<int>(std::floor(lo_x)), i1 = static_cast<int>(std::ceil(hi_x));
+    const int j0 = static_cast<int>(std::floor(lo_y)), j1 = static_cast<int>(std::ceil(hi_y));
+    for (int j = j0; j < j1; ++j) {
+        const int jj = wrap_index(j, height, wrap_t);
+        if (jj < clip.y0 || jj >= clip.y1) continue;
+        const float y = float(j) + 0.5f;
+        const float r[3] = {t.b[0] * y + t.c[0], t.b[1] * y + t.c[1], t.b[2] * y + t.c[2]};
+        const auto inside = [&](int i) {
+            const float x = float(i) + 0.5f;
+            return t.a[0] * x + r[0] >= 0.0f && t.a[1] * x + r[1] >= 0.0f && t.a[2] * x + r[2] >= 0.0f;
+        };
+        float x_lo = float(i0) + 0.5f, x_hi = float(i1) - 0.5f;
+        bool empty = false;
+        for (int e = 0; e < 3; ++e) {
+            const float bound = -r[e];
+            if (t.a[e] > 0.0f) x_lo = std::max(x_lo, bound / t.a[e]);
+            else if (t.a[e] < 0.0f) x_hi = std::min(x_hi, bound / t.a[e]);
+            else if (0.0f < bound) empty = true;
+        }
+        if (empty || !(x_lo <= x_hi + 1.0f)) continue;
+        int first = std::max(i0, static_cast<int>(std::ceil(x_lo - 0.5f)));
+        int last = std::min(i1 - 1, static_cast<int>(std::floor(x_hi - 0.5f)));
+        // The division may round a texel either way at the ends: settle them with the exact test.
+        while (first - 1 >= i0 && inside(first - 1)) --first;
+        while (first <= last && !inside(first)) ++first;
+        while (last + 1 < i1 && inside(last + 1)) ++last;
+        while (last >= first && !inside(last)) --last;
+        // Split the run where the stored column jumps (a wrap) and clip it.
+        for (int i = first; i <= last;) {
+            const int ii = wrap_index(i, width, wrap_s);
+            if (ii < 0) {  // clamped away
+                ++i;
+                continue;
+            }
+            // Stored columns increase with i, except in the mirrored tiles of MirroredRepeat
+            // (odd tiles), which are visited a texel at a time.
+            const int tile = i >= 0 ? i / width : -((-i + width - 1) / width);
+            const bool forward = wrap_s != Wrap::MirroredRepeat || (tile % 2) == 0;
+            const int n = forward ? std::min(last - i + 1, width - ii) : 1;
+            const int a = std::max(ii, clip.x0), b = std::min(ii + n, clip.x1);
+            if (a < b) f(jj, a, b - a, float(i + (a - ii)) + 0.5f, y);
+            i += n;
+        }
+    }
+}
+
 }  // namespace texstitch::detail
