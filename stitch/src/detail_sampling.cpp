@@ -65,7 +65,8 @@ std::string prepare_detail(const Image& img, bool as_colour, DetailPyramid* out)
 
 namespace detail {
 
-Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, int levels) {
+Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, const DetailPyramid& pyramid) {
+    const int levels = static_cast<int>(pyramid.levels.size());
     Footprint fp;
     // Singular values of J = [dx dy] from the eigenvalues of J J^T.
     const float a = dx.x * dx.x + dy.x * dy.x;
@@ -90,38 +91,19 @@ Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, int levels) {
     fp.taps = std::max(taps, 1);
     fp.level = std::fmin(std::log2(width), static_cast<float>(levels - 1));
     fp.step = dir * (major / static_cast<float>(fp.taps));
-    return fp;
-}
-
-namespace {
-
-glm::vec4 bilinear(const DetailPyramid::Level& l, float px, float py) { return bilinear_sample(l, px, py); }
-
-glm::vec4 trilinear(const DetailPyramid& d, float level, float px, float py) {
-    const int l0 = static_cast<int>(level);
-    const float t = level - static_cast<float>(l0);
-    auto at = [&](int li) {
-        const DetailPyramid::Level& l = d.levels[static_cast<std::size_t>(li)];
-        const float scale_x = static_cast<float>(l.width) / static_cast<float>(d.levels[0].width);
-        const float scale_y = static_cast<float>(l.height) / static_cast<float>(d.levels[0].height);
-        return bilinear(l, px * scale_x, py * scale_y);
+    fp.level0 = static_cast<int>(fp.level);
+    fp.blend = fp.level - static_cast<float>(fp.level0);
+    fp.level1 = std::min(fp.level0 + 1, levels - 1);
+    if (fp.level1 == fp.level0) fp.blend = 0.0f;
+    const DetailPyramid::Level& base = pyramid.levels[0];
+    const auto scale = [&](int li) {
+        const DetailPyramid::Level& l = pyramid.levels[static_cast<std::size_t>(li)];
+        return glm::vec2(static_cast<float>(l.width) / static_cast<float>(base.width),
+                         static_cast<float>(l.height) / static_cast<float>(base.height));
     };
-    const glm::vec4 a = at(l0);
-    if (t <= 0.0f || l0 + 1 >= static_cast<int>(d.levels.size())) return a;
-    return a + (at(l0 + 1) - a) * t;
-}
-
-}  // namespace
-
-glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, float px, float py) {
-    if (fp.taps <= 1 && fp.level <= 0.0f) return bilinear(d.levels[0], px, py);
-    glm::vec4 sum(0.0f);
-    const float offset0 = -0.5f * static_cast<float>(fp.taps - 1);
-    for (int k = 0; k < fp.taps; ++k) {
-        const float o = offset0 + static_cast<float>(k);
-        sum += trilinear(d, fp.level, px + fp.step.x * o, py + fp.step.y * o);
-    }
-    return sum / static_cast<float>(fp.taps);
+    fp.scale0 = scale(fp.level0);
+    fp.scale1 = scale(fp.level1);
+    return fp;
 }
 
 }  // namespace detail

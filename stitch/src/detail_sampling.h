@@ -21,10 +21,15 @@ struct Footprint {
     int taps = 1;
     float level = 0.0f;
     float major = 1.0f;  // detail pixels per texel along the longer axis
+    // Trilinear: the two levels, the blend between them, and level-0 to level pixel scales.
+    int level0 = 0, level1 = 0;
+    float blend = 0.0f;
+    glm::vec2 scale0{1.0f}, scale1{1.0f};
+    bool bilinear_only() const { return taps <= 1 && level <= 0.0f; }
 };
 
 // dst_dx, dst_dy: change of detail pixel coordinates per texel step in x and in y.
-Footprint make_footprint(const glm::vec2& dst_dx, const glm::vec2& dst_dy, int levels);
+Footprint make_footprint(const glm::vec2& dst_dx, const glm::vec2& dst_dy, const DetailPyramid& pyramid);
 
 // Bilinear sample of one level at level-pixel coordinates (pixel centres at +0.5), clamped to
 // the edge. Inline: it is the magnification path of every stamped texel.
@@ -44,7 +49,22 @@ inline glm::vec4 bilinear_sample(const DetailPyramid::Level& l, float px, float 
     return (top + (bottom - top) * ty) * (1.0f / 65535.0f);
 }
 
-// Premultiplied sample at detail pixel coordinates (px, py) (pixel centres at +0.5).
-glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, float px, float py);
+// Premultiplied sample at detail pixel coordinates (px, py) (level-0 pixels, centres at +0.5):
+// the mean of `taps` trilinear samples along the footprint's longer axis.
+inline glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, float px, float py) {
+    if (fp.bilinear_only()) return bilinear_sample(d.levels[0], px, py);
+    const DetailPyramid::Level& l0 = d.levels[static_cast<std::size_t>(fp.level0)];
+    const DetailPyramid::Level& l1 = d.levels[static_cast<std::size_t>(fp.level1)];
+    glm::vec4 sum(0.0f);
+    const float offset0 = -0.5f * static_cast<float>(fp.taps - 1);
+    for (int k = 0; k < fp.taps; ++k) {
+        const float o = offset0 + static_cast<float>(k);
+        const float x = px + fp.step.x * o, y = py + fp.step.y * o;
+        glm::vec4 v = bilinear_sample(l0, x * fp.scale0.x, y * fp.scale0.y);
+        if (fp.blend > 0.0f) v += (bilinear_sample(l1, x * fp.scale1.x, y * fp.scale1.y) - v) * fp.blend;
+        sum += v;
+    }
+    return fp.taps == 1 ? sum : sum / static_cast<float>(fp.taps);
+}
 
 }  // namespace texstitch::detail

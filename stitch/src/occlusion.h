@@ -18,7 +18,7 @@ public:
     DepthMap() = default;
     // Rasterises the occluders; resolution: cells along the longer box side. Reuses the
     // object's buffers, so keep one DepthMap across stitches.
-    void build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution);
+    void build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution, int threads = 1);
     void clear() { width_ = height_ = 0; }
 
     // True if box-space point p on a surface with box-space unit normal n is the first hit.

@@ -16,6 +16,7 @@
 #include "detail_sampling.h"
 #include "face_selection.h"
 #include "occlusion.h"
+#include "parallel.h"
 #include "report.h"
 #include "seam_padding.h"
 #include "stitcher_impl.h"
@@ -166,8 +167,28 @@ Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
                                  });
         }
     }
+    s.tiles_x = (size.width + kGutterTile - 1) / kGutterTile;
+    const int tiles_y = (size.height + kGutterTile - 1) / kGutterTile;
+    s.gutter_tiles.assign(static_cast<std::size_t>(s.tiles_x) * tiles_y, 0);
+    for (int y = 0; y < size.height; ++y) {
+        const std::uint8_t* row = s.coverage.data() + static_cast<std::size_t>(y) * size.width;
+        for (int x = 0; x < size.width; ++x) {
+            if (row[x] == 0) s.gutter_tiles[static_cast<std::size_t>(y / kGutterTile) * s.tiles_x + x / kGutterTile] = 1;
+        }
+    }
     s.coverage_built = true;
     return s;
+}
+
+const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box, const BoxFrame& frame) {
+    const bool same = selection_valid && box.center == selection_box.center &&
+                      box.rotation == selection_box.rotation && box.size == selection_box.size;
+    if (!same) {
+        selection = detail::select_faces(geo, frame, -1);
+        selection_box = box;
+        selection_valid = true;
+    }
+    return selection;
 }
 
 std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer) {
@@ -176,8 +197,9 @@ std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer)
     const BoxFrame frame = detail::make_box_frame(layer.box);
     const int channel = static_cast<int>(layer.options.target);
     const detail::Geometry::ChannelUv& ch = geo.channels[channel];
-    for (const SelectedFace& f : detail::select_faces(geo, frame, channel)) {
-        if (layer.options.facing && !f.facing) continue;
+    if (ch.image.empty()) return out;
+    for (const SelectedFace& f : faces_in_box(layer.box, frame)) {
+        if (ch.image[f.triangle] < 0 || (layer.options.facing && !f.facing)) continue;
         const int image = ch.image[f.triangle];
         const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
         const UvTriangle uv = uv_triangle(geo, channel, f.triangle, size.width, size.height);
@@ -213,7 +235,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
 
     // Step 3: the faces inside the cube that use the target channel.
     // Every face in the box occludes; those with a texture in the target channel are stamped.
-    std::vector<SelectedFace> in_box = detail::select_faces(geo, frame, -1);
+    const std::vector<SelectedFace>& in_box = faces_in_box(layer.box, frame);
     std::vector<SelectedFace> selected;
     if (!ch.image.empty()) {
         for (const SelectedFace& f : in_box) {
@@ -253,7 +275,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             }
         }
         const int resolution = std::clamp(std::min(texels_across, std::max(l0.width, l0.height)), 128, 1024);
-        depth.build(frame, in_box, resolution);
+        depth.build(frame, in_box, resolution, threads);
     }
 
     // Group the stamping faces by target image.
@@ -289,41 +311,56 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         // Step 4: per face, the affine maps texel_xy -> box space -> detail pixels.
         std::vector<FaceSetup>& faces = face_setups;
         faces.clear();
-        Rect touched;
+        std::vector<const SelectedFace*> candidates;
         for (const SelectedFace& f : selected) {
             if ((opt.facing && !f.facing) || ch.image[f.triangle] != image) continue;
-            FaceSetup s;
-            s.triangle = f.triangle;
-            s.uv = uv_triangle(geo, channel, f.triangle, W, H);
-            if (s.uv.degenerate) continue;
-            s.bounds = rect_intersection(
-                stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]), wrap_t_of(ch.wrap[f.triangle])), limit);
-            if (s.bounds.empty()) continue;
-            for (int k = 0; k < 3; ++k) {
-                s.box[k] = f.box[k];
-                s.normal[k] = rot * geo.normals[static_cast<std::size_t>(f.triangle) * 3 + k];
-            }
-            const glm::vec3 gn = glm::cross(s.box[1] - s.box[0], s.box[2] - s.box[0]);
-            const float gl = glm::length(gn);
-            s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
-            const glm::vec3 dldx = s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
-            const glm::vec3 dldy = s.uv.b[0] * s.box[0] + s.uv.b[1] * s.box[1] + s.uv.b[2] * s.box[2];
-            s.origin = s.uv.c[0] * s.box[0] + s.uv.c[1] * s.box[1] + s.uv.c[2] * s.box[2];
-            s.dx = dldx;
-            s.dy = dldy;
-            const glm::vec2 to_px(dw / frame.size.x, -dh / frame.size.y);
-            s.detail_origin = glm::vec2(s.origin) * to_px + glm::vec2(0.5f * dw, 0.5f * dh);
-            s.detail_dx = glm::vec2(dldx) * to_px;
-            s.detail_dy = glm::vec2(dldy) * to_px;
-            s.inside_box = frame.contains(s.box[0]) && frame.contains(s.box[1]) && frame.contains(s.box[2]);
-            s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
-            s.depth_test = opt.occlusion && !depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
-            const glm::vec2 dpx(dldx.x / frame.size.x * dw, -dldx.y / frame.size.y * dh);
-            const glm::vec2 dpy(dldy.x / frame.size.x * dw, -dldy.y / frame.size.y * dh);
-            s.footprint = detail::make_footprint(dpx, dpy, static_cast<int>(pyr.levels.size()));
-            touched = rect_union(touched, s.bounds);
-            faces.push_back(s);
+            candidates.push_back(&f);
         }
+        faces.resize(candidates.size());
+        std::vector<std::uint8_t> keep(candidates.size(), 0);
+        detail::parallel_for(threads, candidates.size(), 1024, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t c = begin; c < end; ++c) {
+                const SelectedFace& f = *candidates[c];
+                FaceSetup& s = faces[c];
+                s.triangle = f.triangle;
+                s.uv = uv_triangle(geo, channel, f.triangle, W, H);
+                if (s.uv.degenerate) continue;
+                s.bounds = rect_intersection(
+                    stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]), wrap_t_of(ch.wrap[f.triangle])), limit);
+                if (s.bounds.empty()) continue;
+                for (int k = 0; k < 3; ++k) {
+                    s.box[k] = f.box[k];
+                    s.normal[k] = rot * geo.normals[static_cast<std::size_t>(f.triangle) * 3 + k];
+                }
+                const glm::vec3 gn = glm::cross(s.box[1] - s.box[0], s.box[2] - s.box[0]);
+                const float gl = glm::length(gn);
+                s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
+                const glm::vec3 dldx = s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
+                const glm::vec3 dldy = s.uv.b[0] * s.box[0] + s.uv.b[1] * s.box[1] + s.uv.b[2] * s.box[2];
+                s.origin = s.uv.c[0] * s.box[0] + s.uv.c[1] * s.box[1] + s.uv.c[2] * s.box[2];
+                s.dx = dldx;
+                s.dy = dldy;
+                const glm::vec2 to_px(dw / frame.size.x, -dh / frame.size.y);
+                s.detail_origin = glm::vec2(s.origin) * to_px + glm::vec2(0.5f * dw, 0.5f * dh);
+                s.detail_dx = glm::vec2(dldx) * to_px;
+                s.detail_dy = glm::vec2(dldy) * to_px;
+                s.inside_box = frame.contains(s.box[0]) && frame.contains(s.box[1]) && frame.contains(s.box[2]);
+                s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
+                s.depth_test = opt.occlusion && !depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
+                s.footprint = detail::make_footprint(s.detail_dx, s.detail_dy, pyr);
+                keep[c] = 1;
+            }
+        });
+        // Drop the degenerate and clipped-away faces, keeping selection order.
+        std::size_t kept = 0;
+        Rect touched;
+        for (std::size_t c = 0; c < faces.size(); ++c) {
+            if (!keep[c]) continue;
+            touched = rect_union(touched, faces[c].bounds);
+            if (kept != c) faces[kept] = faces[c];
+            ++kept;
+        }
+        faces.resize(kept);
         if (faces.empty()) continue;
         mark_open_edges(faces);
 
@@ -391,7 +428,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 const Rect r = rect_intersection(s.bounds, band_rect);
                 if (r.empty()) continue;
                 const std::uint8_t wrap = ch.wrap[s.triangle];
-                const bool bilinear_only = s.footprint.taps <= 1 && s.footprint.level <= 0.0f;
+                const bool bilinear_only = s.footprint.bilinear_only();
                 std::uint32_t count = 0;
                 detail::for_each_centre_span(
                     s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, [&](int jj, int ii, int n, float x, float y) {
@@ -415,7 +452,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 const Rect r = rect_intersection(s.bounds, band_rect);
                 if (r.empty()) continue;
                 const std::uint8_t wrap = ch.wrap[s.triangle];
-                const bool bilinear_only = s.footprint.taps <= 1 && s.footprint.level <= 0.0f;
+                const bool bilinear_only = s.footprint.bilinear_only();
                 std::uint32_t count = 0;
                 detail::rasterize_uv(
                     s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
@@ -469,6 +506,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             }
             ir.changed = changed;
             st.changed_extent = rect_union(st.changed_extent, changed);
+            st.max_code = std::max(st.max_code, code);
             std::vector<std::uint32_t> stamped;
             for (std::size_t fi = 0; fi < faces.size(); ++fi) {
                 if (wrote[fi]) stamped.push_back(faces[fi].triangle);
@@ -492,18 +530,20 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
 
 std::size_t Stitcher::Impl::pad(Image& image, int index, const Rect& region) {
     ImageState& st = state(index);
-    int max_radius = 0;
-    for (int y = region.y0; y < region.y1 && max_radius >= 0; ++y) {
-        const std::uint8_t* row = st.changed.data() + static_cast<std::size_t>(y) * image.width;
-        for (int x = region.x0; x < region.x1; ++x) {
-            if (row[x] == 255) {
-                max_radius = -1;
+    if (st.max_code <= 1) return 0;  // nothing changed, or only with padding 0
+    // No gutter within reach of the region: nothing to grow into.
+    const int max_radius = st.max_code == 255 ? -1 : st.max_code - 1;
+    const Rect reach = rect_grow(region, max_radius < 0 ? -1 : max_radius, image.width, image.height);
+    bool gutter = false;
+    for (int ty = reach.y0 / kGutterTile; ty <= (reach.y1 - 1) / kGutterTile && !gutter; ++ty) {
+        for (int tx = reach.x0 / kGutterTile; tx <= (reach.x1 - 1) / kGutterTile; ++tx) {
+            if (st.gutter_tiles[static_cast<std::size_t>(ty) * st.tiles_x + tx]) {
+                gutter = true;
                 break;
             }
-            max_radius = std::max(max_radius, row[x] - 1);
         }
     }
-    if (max_radius == 0) return 0;
+    if (!gutter) return 0;
     return detail::pad_seams(image, st.coverage, st.changed, region, max_radius, &pad_state);
 }
 
@@ -539,6 +579,7 @@ StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<Stitch
             std::memset(s.changed.data() + static_cast<std::size_t>(y) * W + e.x0, 0, static_cast<std::size_t>(e.x1 - e.x0));
         }
         s.changed_extent = {};
+        s.max_code = 0;
     }
     for (const StitchLayer& layer : layers) {
         StitchReport r = impl_->stamp(images, layer, nullptr);

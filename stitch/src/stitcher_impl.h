@@ -4,7 +4,9 @@
 #include <utility>
 #include <vector>
 
+#include "box_projection.h"
 #include "detail_sampling.h"
+#include "face_selection.h"
 #include "geometry.h"
 #include "occlusion.h"
 #include "uv_raster.h"
@@ -35,6 +37,8 @@ struct FaceSetup {
 
 }  // namespace detail
 
+inline constexpr int kGutterTile = 32;
+
 struct Stitcher::Impl {
     detail::Geometry geo;
     std::vector<std::string> image_names;
@@ -46,6 +50,9 @@ struct Stitcher::Impl {
         std::vector<std::uint8_t> changed;   // seam_padding radius codes, 0 = unchanged
         std::vector<std::uint8_t> scratch;   // per stitch: 1 written, 3 decided unchanged (stitch.cpp)
         Rect changed_extent;                 // where `changed` may be non-zero
+        std::uint8_t max_code = 0;           // largest radius code in `changed`
+        std::vector<std::uint8_t> gutter_tiles;  // per kGutterTile^2 tile: holds a gutter texel
+        int tiles_x = 0;
     };
     std::vector<ImageState> states;
 
@@ -53,6 +60,12 @@ struct Stitcher::Impl {
     detail::DepthMap depth_map;
     std::vector<std::uint8_t> pad_state;
     std::vector<detail::FaceSetup> face_setups;
+
+    // The faces in the last box asked about (plan() then stamp() of the same box select once).
+    std::vector<detail::SelectedFace> selection;
+    Box selection_box;
+    bool selection_valid = false;
+    const std::vector<detail::SelectedFace>& faces_in_box(const Box& box, const detail::BoxFrame& frame);
 
     const std::vector<std::uint8_t>& coverage(int image);
     ImageState& state(int image);  // coverage built, masks sized

@@ -113,16 +113,20 @@ TEST(pixel_codec, srgb8_round_trips_every_byte_and_rounds_like_the_formula) {
 }
 
 TEST(detail_sampling, magnification_is_bilinear_and_minification_averages) {
+    DetailPyramid pyramid;
+    ASSERT_EQ(prepare_detail(test::solid_image(128, 128, 1, 2, 3), true, &pyramid), "");  // 8 levels
     const glm::vec2 id_x(1, 0), id_y(0, 1);
-    detail::Footprint fp = detail::make_footprint(id_x, id_y, 8);
+    detail::Footprint fp = detail::make_footprint(id_x, id_y, pyramid);
     EXPECT_EQ(fp.taps, 1);
     EXPECT_EQ(fp.level, 0.0f);
     // Four detail pixels per texel in both directions: mip level 2, one tap.
-    fp = detail::make_footprint({4, 0}, {0, 4}, 8);
+    fp = detail::make_footprint({4, 0}, {0, 4}, pyramid);
     EXPECT_EQ(fp.taps, 1);
     EXPECT_NEAR(fp.level, 2.0f, 1e-6f);
+    EXPECT_EQ(fp.level0, 2);
+    EXPECT_FLOAT_EQ(fp.scale0.x, 0.25f);
     // Anisotropic 8:1 footprint: level 0, 8 taps along x.
-    fp = detail::make_footprint({8, 0}, {0, 1}, 8);
+    fp = detail::make_footprint({8, 0}, {0, 1}, pyramid);
     EXPECT_EQ(fp.taps, 8);
     EXPECT_NEAR(fp.level, 0.0f, 1e-6f);
     EXPECT_NEAR(std::fabs(fp.step.x), 1.0f, 1e-5f);
