@@ -37,7 +37,8 @@ bool may_touch(const glm::vec2* uv, const glm::vec2& scale, Wrap ws, Wrap wt, co
 
 void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
                           std::vector<std::uint8_t>& scratch, const Rect& changed,
-                          const std::vector<std::uint32_t>& stamped, std::vector<Warning>* out) {
+                          const std::vector<std::uint32_t>& stamped,
+                          const std::vector<std::uint32_t>& candidates, std::vector<Warning>* out) {
     const Geometry::ChannelUv& ch = g.channels[channel];
     const ImageSize size = g.image_sizes[static_cast<std::size_t>(image)];
     const int W = size.width, H = size.height;
@@ -49,7 +50,7 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
     glm::vec3 lo(1e30f), hi(-1e30f), centroid(0.0f);
     std::size_t texels = 0;
     std::vector<std::uint8_t>& marks = scratch;
-    for (std::size_t t = 0; t < g.triangle_count; ++t) {
+    for (const std::uint32_t t : candidates) {
         if (ch.image[t] != image) continue;
         if (std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(t))) continue;
         const glm::vec2* uv = &ch.uv[t * 3];

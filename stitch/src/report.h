@@ -16,11 +16,12 @@ struct FaceResult {
 
 // Faces that use `image` in `channel`, were not stamped, and own (by texel centre) texels whose
 // centre a stamped face owns too (scratch == 1): mirrored or overlapping UVs, where the detail will appear too.
+// Only `candidates` (ascending triangle indices whose UVs may reach `changed`) are examined.
 // scratch is used for marking and restored before returning.
 void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
                           std::vector<std::uint8_t>& scratch, const Rect& changed,
                           const std::vector<std::uint32_t>& stamped,
-                          std::vector<Warning>* out);
+                          const std::vector<std::uint32_t>& candidates, std::vector<Warning>* out);
 
 // Warns when the texel-weighted median footprint exceeds 2 detail pixels per texel.
 void report_texel_density(const std::vector<FaceResult>& faces, const std::string& label, int image,

@@ -85,54 +85,6 @@ float angle_fade(const StitchOptions& o, float cos_start, float cos_end, float c
     return t * t * (3.0f - 2.0f * t);
 }
 
-// Flags the faces with a UV edge that is not interior to the stamped region: an edge is interior
-// when stamped faces lie on both sides of it in UV (exact texel_xy endpoints). Mirrored twins have
-// the very same UV triangle, on the same side, so they do not close each other's borders. Only
-// faces with an open edge can own border texels, so only they need the border pass.
-void mark_open_edges(std::vector<FaceSetup>& faces) {
-    struct Edge {
-        std::uint64_t a, b;
-        std::uint32_t face;
-        bool left;  // the face's third corner lies left of a -> b
-        bool operator<(const Edge& o) const { return a != o.a ? a < o.a : b < o.b; }
-    };
-    const auto key = [](const glm::vec2& v) {
-        std::uint32_t x, y;
-        std::memcpy(&x, &v.x, 4);
-        std::memcpy(&y, &v.y, 4);
-        return (static_cast<std::uint64_t>(x) << 32) | y;
-    };
-    std::vector<Edge> edges;
-    edges.reserve(faces.size() * 3);
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-        faces[f].open_edges = false;
-        const glm::vec2* v = faces[f].uv.xy;
-        for (int k = 0; k < 3; ++k) {
-            glm::vec2 p = v[k], q = v[(k + 1) % 3];
-            std::uint64_t a = key(p), b = key(q);
-            if (b < a) {
-                std::swap(a, b);
-                std::swap(p, q);
-            }
-            const glm::vec2 c = v[(k + 2) % 3];
-            const float side = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
-            edges.push_back({a, b, static_cast<std::uint32_t>(f), side > 0.0f});
-        }
-    }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();) {
-        std::size_t j = i;
-        bool left = false, right = false;
-        for (; j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b; ++j) {
-            (edges[j].left ? left : right) = true;
-        }
-        if (!(left && right)) {
-            for (std::size_t k = i; k < j; ++k) faces[edges[k].face].open_edges = true;
-        }
-        i = j;
-    }
-}
-
 }  // namespace
 
 std::string Stitcher::Impl::image_label(int image) const {
@@ -189,6 +141,136 @@ const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box, co
         selection_valid = true;
     }
     return selection;
+}
+
+void Stitcher::Impl::next_query() {
+    if (seen.size() != geo.triangle_count) seen.assign(geo.triangle_count, 0);
+    if (stamped_in.size() != geo.triangle_count) stamped_in.assign(geo.triangle_count, 0);
+    if (++query == 0) {  // wrapped: forget every mark
+        std::fill(seen.begin(), seen.end(), 0);
+        std::fill(stamped_in.begin(), stamped_in.end(), 0);
+        query = 1;
+    }
+}
+
+// A face needs the border pass only if one of its UV edges is not interior to the stamped
+// region: an edge is interior when a stamped face lies on its other side in UV (exact texel_xy
+// endpoints). Mirrored twins have the very same UV triangle, on the same side, so they do not close
+// each other's borders. The adjacency across each edge is built once per image and channel.
+void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSetup>& faces) {
+    ImageState& st = state(image);
+    ImageState::Across& ac = st.across[static_cast<std::size_t>(channel)];
+    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
+    if (!ac.built) {
+        struct Edge {
+            std::uint64_t a, b;
+            std::uint32_t slot;  // 3t + k
+            bool left;           // the triangle's third corner lies left of a -> b
+            bool operator<(const Edge& o) const { return a != o.a ? a < o.a : (b != o.b ? b < o.b : slot < o.slot); }
+        };
+        const auto key = [](const glm::vec2& v) {
+            std::uint32_t x, y;
+            std::memcpy(&x, &v.x, 4);
+            std::memcpy(&y, &v.y, 4);
+            return (static_cast<std::uint64_t>(x) << 32) | y;
+        };
+        std::vector<Edge> edges;
+        for (std::size_t t = 0; t < geo.triangle_count && !ch.image.empty(); ++t) {
+            if (ch.image[t] != image) continue;
+            const UvTriangle uv = uv_triangle(geo, channel, static_cast<std::uint32_t>(t), size.width, size.height);
+            for (int k = 0; k < 3; ++k) {
+                glm::vec2 p = uv.xy[k], q = uv.xy[(k + 1) % 3];
+                std::uint64_t a = key(p), b = key(q);
+                if (b < a) {
+                    std::swap(a, b);
+                    std::swap(p, q);
+                }
+                const glm::vec2 c = uv.xy[(k + 2) % 3];
+                const float side = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
+                edges.push_back({a, b, static_cast<std::uint32_t>(t * 3 + static_cast<std::size_t>(k)), side > 0.0f});
+            }
+        }
+        std::sort(edges.begin(), edges.end());
+        std::vector<std::vector<std::uint32_t>> rows(geo.triangle_count * 3);
+        for (std::size_t i = 0; i < edges.size();) {
+            std::size_t j = i;
+            while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+            for (std::size_t m = i; m < j; ++m) {
+                for (std::size_t n = i; n < j; ++n) {
+                    if (edges[m].left != edges[n].left) rows[edges[m].slot].push_back(edges[n].slot / 3);
+                }
+            }
+            i = j;
+        }
+        ac.start.assign(rows.size() + 1, 0);
+        for (std::size_t r = 0; r < rows.size(); ++r) ac.start[r + 1] = ac.start[r] + static_cast<std::uint32_t>(rows[r].size());
+        ac.triangles.reserve(ac.start.back());
+        for (const auto& row : rows) ac.triangles.insert(ac.triangles.end(), row.begin(), row.end());
+        ac.built = true;
+    }
+    next_query();
+    for (const FaceSetup& f : faces) stamped_in[f.triangle] = query;
+    for (FaceSetup& f : faces) {
+        f.open_edges = false;
+        for (int k = 0; k < 3 && !f.open_edges; ++k) {
+            const std::size_t slot = static_cast<std::size_t>(f.triangle) * 3 + static_cast<std::size_t>(k);
+            bool closed = false;
+            for (std::uint32_t i = ac.start[slot]; i < ac.start[slot + 1] && !closed; ++i) {
+                closed = stamped_in[ac.triangles[i]] == query;
+            }
+            f.open_edges = !closed;
+        }
+    }
+}
+
+std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel, const Rect& rect) {
+    ImageState& st = state(image);
+    ImageState::Bins& b = st.bins[static_cast<std::size_t>(channel)];
+    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
+    if (!b.built) {
+        b.bins_x = (size.width + kBin - 1) / kBin;
+        b.bins_y = (size.height + kBin - 1) / kBin;
+        const std::size_t bins = static_cast<std::size_t>(b.bins_x) * b.bins_y;
+        std::vector<Rect> bounds(geo.triangle_count);
+        std::vector<std::uint32_t> count(bins + 1, 0);
+        for (std::size_t t = 0; t < geo.triangle_count && !ch.image.empty(); ++t) {
+            if (ch.image[t] != image) continue;
+            const UvTriangle uv = uv_triangle(geo, channel, static_cast<std::uint32_t>(t), size.width, size.height);
+            bounds[t] = uv.degenerate ? Rect{} : stored_bounds(uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]));
+            const Rect& r = bounds[t];
+            for (int by = r.y0 / kBin; !r.empty() && by <= (r.y1 - 1) / kBin; ++by)
+                for (int bx = r.x0 / kBin; bx <= (r.x1 - 1) / kBin; ++bx) ++count[static_cast<std::size_t>(by) * b.bins_x + bx + 1];
+        }
+        for (std::size_t i = 1; i <= bins; ++i) count[i] += count[i - 1];
+        b.bin_start = count;
+        b.triangles.assign(count[bins], 0);
+        for (std::size_t t = 0; t < geo.triangle_count && !ch.image.empty(); ++t) {
+            if (ch.image[t] != image) continue;
+            const Rect& r = bounds[t];
+            for (int by = r.y0 / kBin; !r.empty() && by <= (r.y1 - 1) / kBin; ++by)
+                for (int bx = r.x0 / kBin; bx <= (r.x1 - 1) / kBin; ++bx)
+                    b.triangles[count[static_cast<std::size_t>(by) * b.bins_x + bx]++] = static_cast<std::uint32_t>(t);
+        }
+        b.built = true;
+    }
+    next_query();
+    std::vector<std::uint32_t> out;
+    if (rect.empty()) return out;
+    for (int by = rect.y0 / kBin; by <= (rect.y1 - 1) / kBin; ++by) {
+        for (int bx = rect.x0 / kBin; bx <= (rect.x1 - 1) / kBin; ++bx) {
+            const std::size_t bin = static_cast<std::size_t>(by) * b.bins_x + bx;
+            for (std::uint32_t i = b.bin_start[bin]; i < b.bin_start[bin + 1]; ++i) {
+                const std::uint32_t t = b.triangles[i];
+                if (seen[t] == query) continue;
+                seen[t] = query;
+                out.push_back(t);
+            }
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer) {
@@ -362,7 +444,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         }
         faces.resize(kept);
         if (faces.empty()) continue;
-        mark_open_edges(faces);
+        mark_open_edges(image, channel, faces);
 
         // Clear this stitch's written-mask where it may write.
         for (int y = touched.y0; y < touched.y1; ++y) {
@@ -511,7 +593,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             for (std::size_t fi = 0; fi < faces.size(); ++fi) {
                 if (wrote[fi]) stamped.push_back(faces[fi].triangle);
             }
-            detail::report_shared_texels(geo, channel, image, image_label(image), st.scratch, changed, stamped,
+            const std::vector<std::uint32_t> near = triangles_near(image, channel, changed);
+            detail::report_shared_texels(geo, channel, image, image_label(image), st.scratch, changed, stamped, near,
                                          &report.warnings);
             detail::report_texel_density(results, image_label(image), image, &report.warnings);
         }

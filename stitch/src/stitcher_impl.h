@@ -1,6 +1,7 @@
 // Internal: the state a Stitcher keeps between calls, shared with live_preview.cpp.
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct FaceSetup {
 }  // namespace detail
 
 inline constexpr int kGutterTile = 32;
+inline constexpr int kBin = 64;
 
 struct Stitcher::Impl {
     detail::Geometry geo;
@@ -53,6 +55,21 @@ struct Stitcher::Impl {
         std::uint8_t max_code = 0;           // largest radius code in `changed`
         std::vector<std::uint8_t> gutter_tiles;  // per kGutterTile^2 tile: holds a gutter texel
         int tiles_x = 0;
+        // Per channel, built on first use: the triangles whose texel bounds meet each
+        // kBin x kBin bin of this image, as compressed rows (bin_start has bins + 1 entries).
+        struct Bins {
+            bool built = false;
+            int bins_x = 0, bins_y = 0;
+            std::vector<std::uint32_t> bin_start, triangles;
+        };
+        std::array<Bins, kChannelCount> bins;
+        // Per channel, built on first use: for edge k of triangle t (index 3t + k), the triangles
+        // sampling this image that share that UV edge from its other side, as compressed rows.
+        struct Across {
+            bool built = false;
+            std::vector<std::uint32_t> start, triangles;
+        };
+        std::array<Across, kChannelCount> across;
     };
     std::vector<ImageState> states;
 
@@ -66,6 +83,16 @@ struct Stitcher::Impl {
     Box selection_box;
     bool selection_valid = false;
     const std::vector<detail::SelectedFace>& faces_in_box(const Box& box, const detail::BoxFrame& frame);
+
+    // Ascending indices of the triangles sampling `image` in `channel` whose texel bounds may
+    // meet `rect` (from the image's bins).
+    std::vector<std::uint32_t> triangles_near(int image, int channel, const Rect& rect);
+    // Flags the faces with a UV edge not interior to the stamped set (see stitch.cpp).
+    void mark_open_edges(int image, int channel, std::vector<detail::FaceSetup>& faces);
+    std::vector<std::uint32_t> stamped_in;  // per triangle: the stitch query that stamps it
+    std::vector<std::uint32_t> seen;  // per triangle: the query that last listed it
+    std::uint32_t query = 0;  // marks in seen and stamped_in equal to it are current
+    void next_query();
 
     const std::vector<std::uint8_t>& coverage(int image);
     ImageState& state(int image);  // coverage built, masks sized
