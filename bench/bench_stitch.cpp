@@ -50,6 +50,28 @@ void BM_PrepareModel_106kTris_4096Coverage(benchmark::State& state) {
 }
 BENCHMARK(BM_PrepareModel_106kTris_4096Coverage)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// What a one-stitch bake pays: the Stitcher for the model, its per-texture structures (UV
+// coverage, bins, edge adjacency), and the stitch itself, on the same workload as above.
+void BM_FirstStitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
+    const Scene scene = bench::cloth(230, 4096);
+    DetailPyramid detail;
+    prepare_detail(bench::random_rgba(2048, 2048, 1), true, &detail);
+    const Image source = bench::random_rgba(4096, 4096, 2);
+    std::vector<Image> images{source};
+    StitchLayer layer;
+    layer.detail = &detail;
+    layer.box = bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f});
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::memcpy(images[0].pixels.data(), source.pixels.data(), source.pixels.size());
+        state.ResumeTiming();
+        Stitcher stitcher(scene);
+        stitcher.set_threads(2);
+        benchmark::DoNotOptimize(stitcher.apply(images, {layer}).texels_padded);
+    }
+}
+BENCHMARK(BM_FirstStitch_2048Detail_4096Target_106kTris)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Preparing a 2048^2 detail (decode to linear, premultiply, mip pyramid): once per detail image.
 void BM_PrepareDetail_2048(benchmark::State& state) {
     const Image d = bench::random_rgba(2048, 2048, 1);

@@ -192,21 +192,28 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
             }
         }
         std::sort(edges.begin(), edges.end());
-        std::vector<std::vector<std::uint32_t>> rows(geo.triangle_count * 3);
-        for (std::size_t i = 0; i < edges.size();) {
-            std::size_t j = i;
-            while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
-            for (std::size_t m = i; m < j; ++m) {
-                for (std::size_t n = i; n < j; ++n) {
-                    if (edges[m].left != edges[n].left) rows[edges[m].slot].push_back(edges[n].slot / 3);
-                }
+        // Two passes over the groups of equal edges: count each slot's neighbours, then fill.
+        ac.start.assign(geo.triangle_count * 3 + 1, 0);
+        for (int fill = 0; fill < 2; ++fill) {
+            std::vector<std::uint32_t> cursor;
+            if (fill) {
+                for (std::size_t r = 1; r < ac.start.size(); ++r) ac.start[r] += ac.start[r - 1];
+                ac.triangles.assign(ac.start.back(), 0);
+                cursor.assign(ac.start.begin(), ac.start.end() - 1);
             }
-            i = j;
+            for (std::size_t i = 0; i < edges.size();) {
+                std::size_t j = i;
+                while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+                for (std::size_t m = i; m < j; ++m) {
+                    for (std::size_t n = i; n < j; ++n) {
+                        if (edges[m].left == edges[n].left) continue;
+                        if (fill) ac.triangles[cursor[edges[m].slot]++] = edges[n].slot / 3;
+                        else ++ac.start[edges[m].slot + 1];
+                    }
+                }
+                i = j;
+            }
         }
-        ac.start.assign(rows.size() + 1, 0);
-        for (std::size_t r = 0; r < rows.size(); ++r) ac.start[r + 1] = ac.start[r] + static_cast<std::uint32_t>(rows[r].size());
-        ac.triangles.reserve(ac.start.back());
-        for (const auto& row : rows) ac.triangles.insert(ac.triangles.end(), row.begin(), row.end());
         ac.built = true;
     }
     next_query();
