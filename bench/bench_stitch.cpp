@@ -15,18 +15,28 @@ namespace {
 // One stitch of a 2048^2 detail into a 4096^2 texture on a 105,800-triangle model, covering
 // 2048 x 2048 texels (1:1), occlusion, facing and 16 px padding on. The Stitcher is built once
 // per model, as in the editor and in a multi-stitch bake; its one-off cost is measured below.
-void BM_Stitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
-    const Scene scene = bench::cloth(230, 4096);
-    Stitcher stitcher(scene);
-    stitcher.set_threads(static_cast<int>(state.range(0)));
+// The 4096^2 workload: the cloth, a 2048^2 detail, the source texture, and a box over a quarter of
+// the sheet (2048 x 2048 texels at 1:1).
+struct Workload4096 {
+    Scene scene = bench::cloth(230, 4096);
     DetailPyramid detail;
-    prepare_detail(bench::random_rgba(2048, 2048, 1), true, &detail);
-    const Image source = bench::random_rgba(4096, 4096, 2);
-    std::vector<Image> images{source};
+    Image source = bench::random_rgba(4096, 4096, 2);
     StitchLayer layer;
-    layer.detail = &detail;
-    layer.box = bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f});
-    stitcher.apply(images, {layer});  // warm: coverage map built
+    Workload4096() {
+        prepare_detail(bench::random_rgba(2048, 2048, 1), true, &detail);
+        layer.detail = &detail;
+        layer.box = bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f});
+    }
+};
+
+void BM_Stitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
+    const Workload4096 w;
+    const Image& source = w.source;
+    const StitchLayer& layer = w.layer;
+    Stitcher stitcher(w.scene);
+    stitcher.set_threads(static_cast<int>(state.range(0)));
+    std::vector<Image> images{source};
+    stitcher.apply(images, {layer});  // warm: per-texture structures built
     std::size_t texels = 0;
     for (auto _ : state) {
         state.PauseTiming();
@@ -38,7 +48,12 @@ void BM_Stitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
     }
     state.counters["texels"] = static_cast<double>(texels);
 }
-BENCHMARK(BM_Stitch_2048Detail_4096Target_106kTris)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_Stitch_2048Detail_4096Target_106kTris)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // The one-off per-model cost: flattening the mesh and rasterising the UV coverage of a 4096^2 map.
 void BM_PrepareModel_106kTris_4096Coverage(benchmark::State& state) {
@@ -53,24 +68,22 @@ BENCHMARK(BM_PrepareModel_106kTris_4096Coverage)->Unit(benchmark::kMillisecond)-
 // What a one-stitch bake pays: the Stitcher for the model, its per-texture structures (UV
 // coverage, bins, edge adjacency), and the stitch itself, on the same workload as above.
 void BM_FirstStitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
-    const Scene scene = bench::cloth(230, 4096);
-    DetailPyramid detail;
-    prepare_detail(bench::random_rgba(2048, 2048, 1), true, &detail);
-    const Image source = bench::random_rgba(4096, 4096, 2);
+    const Workload4096 w;
+    const Image& source = w.source;
+    const StitchLayer& layer = w.layer;
     std::vector<Image> images{source};
-    StitchLayer layer;
-    layer.detail = &detail;
-    layer.box = bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f});
     for (auto _ : state) {
         state.PauseTiming();
         std::memcpy(images[0].pixels.data(), source.pixels.data(), source.pixels.size());
         state.ResumeTiming();
-        Stitcher stitcher(scene);
+        Stitcher stitcher(w.scene);
         stitcher.set_threads(2);
         benchmark::DoNotOptimize(stitcher.apply(images, {layer}).texels_padded);
     }
 }
-BENCHMARK(BM_FirstStitch_2048Detail_4096Target_106kTris)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FirstStitch_2048Detail_4096Target_106kTris)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Preparing a 2048^2 detail (decode to linear, premultiply, mip pyramid): once per detail image.
 void BM_PrepareDetail_2048(benchmark::State& state) {
@@ -104,7 +117,11 @@ void BM_Restitch_AfterMove_2048Target(benchmark::State& state) {
         benchmark::DoNotOptimize(&r);
     }
 }
-BENCHMARK(BM_Restitch_AfterMove_2048Target)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Restitch_AfterMove_2048Target)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The paper's loop (every texel against every selected face) and texstitch on the same, smaller
 // workload: 512^2 target, 512^2 detail, the 106k-triangle cloth, a box over a quarter of it.
@@ -115,7 +132,9 @@ void BM_Naive_512Target_106kTris(benchmark::State& state) {
     const Image source = bench::random_rgba(512, 512, 6);
     for (auto _ : state) {
         Image target = source;
-        benchmark::DoNotOptimize(naive_stitch(target, 0, scene, detail, bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f}), Channel::BaseColor));
+        benchmark::DoNotOptimize(naive_stitch(target, 0, scene, detail,
+                                              bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f}),
+                                              Channel::BaseColor));
     }
 }
 BENCHMARK(BM_Naive_512Target_106kTris)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

@@ -30,12 +30,15 @@ int main() {
     const Scene scene = bench::cloth(230, 4096);
     std::size_t mesh_bytes = 0;
     for (const Primitive& p : scene.primitives) {
-        mesh_bytes += p.positions.size() * sizeof(glm::vec3) * 2 + p.uv_sets[0].size() * sizeof(glm::vec2) +
+        mesh_bytes += p.positions.size() * sizeof(glm::vec3) * 2 +
+                      p.uv_sets[0].size() * sizeof(glm::vec2) +
                       p.indices.size() * sizeof(std::uint32_t);
     }
     std::vector<Image> images{bench::random_rgba(4096, 4096, 2)};
     const Image detail_image = bench::random_rgba(2048, 2048, 1);
-    const double textures = (static_cast<double>(images[0].pixels.size()) + static_cast<double>(detail_image.pixels.size())) / (1024.0 * 1024.0);
+    const double textures = (static_cast<double>(images[0].pixels.size()) +
+                             static_cast<double>(detail_image.pixels.size())) /
+                            (1024.0 * 1024.0);
     {
         Stitcher stitcher(scene);
         DetailPyramid detail;
@@ -44,14 +47,16 @@ int main() {
         layer.detail = &detail;
         layer.box = bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f});
         const StackReport r = stitcher.apply(images, {layer});
-        std::printf("texels written: %zu, padded: %zu\n", r.stitches[0].texels_written, r.texels_padded);
+        std::printf("texels written: %zu, padded: %zu\n", r.stitches[0].texels_written,
+                    r.texels_padded);
     }
     const double peak = peak_mib() - base;
     const double mesh = static_cast<double>(mesh_bytes) / (1024.0 * 1024.0);
     const double budget = 3.0 * textures + mesh;
-    std::printf("decoded textures involved: %.1f MiB (4096^2 RGBA8 target + 2048^2 RGBA8 detail)\n", textures);
+    std::printf("decoded textures involved: %.1f MiB (4096^2 RGBA8 target + 2048^2 RGBA8 detail)\n",
+                textures);
     std::printf("mesh: %.1f MiB\n", mesh);
-    std::printf("peak resident growth: %.1f MiB, budget 3 x textures + mesh = %.1f MiB: %s\n", peak, budget,
-                peak < budget ? "within" : "OVER");
+    std::printf("peak resident growth: %.1f MiB, budget 3 x textures + mesh = %.1f MiB: %s\n", peak,
+                budget, peak < budget ? "within" : "OVER");
     return peak < budget ? 0 : 1;
 }

@@ -21,14 +21,16 @@ inline Scene cloth(int n, int texture_size) {
             const float px = u - 0.5f, py = 0.5f - v;
             const float z = 0.1f * std::cos(px * 3.0f) * std::cos(py * 3.0f);
             p.positions.push_back({px, py, z});
-            p.normals.push_back(glm::normalize(glm::vec3(0.3f * std::sin(px * 3.0f) * std::cos(py * 3.0f),
-                                                         0.3f * std::cos(px * 3.0f) * std::sin(py * 3.0f), 1.0f)));
+            p.normals.push_back(
+                glm::normalize(glm::vec3(0.3f * std::sin(px * 3.0f) * std::cos(py * 3.0f),
+                                         0.3f * std::cos(px * 3.0f) * std::sin(py * 3.0f), 1.0f)));
             p.uv_sets[0].push_back({u, v});
         }
     }
     for (int y = 0; y < n; ++y) {
         for (int x = 0; x < n; ++x) {
-            const auto a = static_cast<std::uint32_t>(y * (n + 1) + x), b = a + 1, c = a + static_cast<std::uint32_t>(n + 1), d = c + 1;
+            const auto a = static_cast<std::uint32_t>(y * (n + 1) + x), b = a + 1,
+                       c = a + static_cast<std::uint32_t>(n + 1), d = c + 1;
             // Row y runs down the sheet: c, d are below a, b. Counter-clockwise seen from +Z.
             p.indices.insert(p.indices.end(), {a, c, b, b, c, d});
         }
@@ -50,7 +52,8 @@ inline Image random_rgba(int w, int h, unsigned seed) {
     img.channels = 4;
     img.pixels.resize(static_cast<std::size_t>(w) * h * 4);
     std::mt19937 rng(seed);
-    for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<std::uint8_t>(rng() >> 24);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        img.pixels[i] = static_cast<std::uint8_t>(rng() >> 24);
     for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
     return img;
 }

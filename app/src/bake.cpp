@@ -29,7 +29,8 @@ std::string canonical_dir(const std::string& p) {
 
 }  // namespace
 
-std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result, ExitCode* code) {
+std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result,
+                 ExitCode* code) {
     *code = kExitBadInput;
     const std::string model_path = io::resolve_path(project, project.model);
     std::string err = io::load_model(model_path, &result->model);
@@ -50,7 +51,8 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
             Image img;
             io::ImageFileInfo info;
             err = io::read_image(path, &img, &info);
-            if (!err.empty()) return "stitches[" + std::to_string(i) + "] ('" + s.name + "') detail " + err;
+            if (!err.empty())
+                return "stitches[" + std::to_string(i) + "] ('" + s.name + "') detail " + err;
             DetailPyramid pyramid;
             err = prepare_detail(img, colour, &pyramid);
             if (!err.empty()) return path + ": " + err;
@@ -79,7 +81,8 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
             if (!err.empty()) return io::file_name(model_path) + ": texture " + err;
             const ImageSize declared = model.scene.image_sizes[static_cast<std::size_t>(image)];
             if (li.pixels.width != declared.width || li.pixels.height != declared.height) {
-                return io::file_name(model_path) + ": texture " + model.images[static_cast<std::size_t>(image)].name +
+                return io::file_name(model_path) + ": texture " +
+                       model.images[static_cast<std::size_t>(image)].name +
                        " decodes to a different size than its header says";
             }
             images[static_cast<std::size_t>(image)] = std::move(li.pixels);
@@ -98,17 +101,22 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
     *code = kExitWriteFailed;
     std::error_code ec;
     fs::create_directories(options.out_dir, ec);
-    if (!fs::is_directory(options.out_dir, ec)) return options.out_dir + ": cannot create the output folder";
+    if (!fs::is_directory(options.out_dir, ec))
+        return options.out_dir + ": cannot create the output folder";
     const std::string out_dir = canonical_dir(options.out_dir);
     if (!options.allow_source_dir) {
-        std::vector<std::string> source_dirs = {canonical_dir(fs::path(model_path).parent_path().string())};
+        std::vector<std::string> source_dirs = {
+            canonical_dir(fs::path(model_path).parent_path().string())};
         for (const io::ModelImage& mi : model.images) {
-            if (!mi.path.empty()) source_dirs.push_back(canonical_dir(fs::path(mi.path).parent_path().string()));
+            if (!mi.path.empty())
+                source_dirs.push_back(canonical_dir(fs::path(mi.path).parent_path().string()));
         }
         for (const std::string& d : source_dirs) {
             if (d == out_dir) {
                 *code = kExitUsage;
-                return options.out_dir + ": is the folder of the source files; choose another output folder (or pass --allow-source-dir to write there)";
+                return options.out_dir +
+                       ": is the folder of the source files; choose another output folder (or pass "
+                       "--allow-source-dir to write there)";
             }
         }
     }
@@ -119,7 +127,8 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
             *code = kExitUsage;
             return path + ": would overwrite a source texture";
         }
-        err = io::write_image_atomic(path, images[static_cast<std::size_t>(image)], infos[static_cast<std::size_t>(image)]);
+        err = io::write_image_atomic(path, images[static_cast<std::size_t>(image)],
+                                     infos[static_cast<std::size_t>(image)]);
         if (!err.empty()) return err;
         result->outputs.push_back({image, path});
     }

@@ -40,6 +40,7 @@ struct BakeResult {
 };
 
 // Returns "" or a one-line error; *code says which kind of failure it was.
-std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result, ExitCode* code);
+std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result,
+                 ExitCode* code);
 
 }  // namespace texstitch::app

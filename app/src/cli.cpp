@@ -110,7 +110,8 @@ int run_bake_command(const std::vector<std::string>& args) {
         } else if (a == "--allow-source-dir") {
             options.allow_source_dir = true;
         } else if (a == "--threads") {
-            if (!value(&v) || std::atoi(v.c_str()) <= 0) return usage_error("--threads needs a positive number");
+            if (!value(&v) || std::atoi(v.c_str()) <= 0)
+                return usage_error("--threads needs a positive number");
             options.threads = std::atoi(v.c_str());
         } else if (a == "--model") {
             single_mode = true;
@@ -122,7 +123,8 @@ int run_bake_command(const std::vector<std::string>& args) {
             if (!value(&name)) return usage_error("--name needs a name");
         } else if (a == "--target") {
             if (!value(&v) || !parse_channel(v, &single.options.target)) {
-                return usage_error("--target must be baseColor, normal, metallicRoughness, occlusion or emissive");
+                return usage_error(
+                    "--target must be baseColor, normal, metallicRoughness, occlusion or emissive");
             }
         } else if (a == "--center") {
             float f[3];
@@ -131,7 +133,8 @@ int run_bake_command(const std::vector<std::string>& args) {
             have_center = true;
         } else if (a == "--rotation") {
             float f[4];
-            if (!value(&v) || !parse_floats(v, 4, f)) return usage_error("--rotation must be qx,qy,qz,qw");
+            if (!value(&v) || !parse_floats(v, 4, f))
+                return usage_error("--rotation must be qx,qy,qz,qw");
             single.box.rotation = glm::quat(f[3], f[0], f[1], f[2]);
         } else if (a == "--size") {
             float f[3];
@@ -144,7 +147,8 @@ int run_bake_command(const std::vector<std::string>& args) {
             single.options.occlusion = false;
         } else if (a == "--opacity") {
             float f;
-            if (!value(&v) || !parse_floats(v, 1, &f)) return usage_error("--opacity must be a number");
+            if (!value(&v) || !parse_floats(v, 1, &f))
+                return usage_error("--opacity must be a number");
             single.options.opacity = f;
         } else if (a == "--blend") {
             if (!value(&v) || !parse_blend_mode(v, &single.options.blend)) {
@@ -152,12 +156,14 @@ int run_bake_command(const std::vector<std::string>& args) {
             }
         } else if (a == "--angle-fade") {
             float f[2];
-            if (!value(&v) || !parse_floats(v, 2, f)) return usage_error("--angle-fade must be START,END in degrees");
+            if (!value(&v) || !parse_floats(v, 2, f))
+                return usage_error("--angle-fade must be START,END in degrees");
             single.options.angle_fade_start = f[0];
             single.options.angle_fade_end = f[1];
         } else if (a == "--depth-fade") {
             float f;
-            if (!value(&v) || !parse_floats(v, 1, &f)) return usage_error("--depth-fade must be a number");
+            if (!value(&v) || !parse_floats(v, 1, &f))
+                return usage_error("--depth-fade must be a number");
             single.options.depth_fade = f;
         } else if (a == "--padding") {
             if (!value(&v)) return usage_error("--padding needs a texel count or 'fill'");
@@ -166,7 +172,8 @@ int run_bake_command(const std::vector<std::string>& args) {
             } else {
                 char* end = nullptr;
                 const long n = std::strtol(v.c_str(), &end, 10);
-                if (v.empty() || *end != '\0' || n < 0 || n > 65535) return usage_error("--padding needs a texel count or 'fill'");
+                if (v.empty() || *end != '\0' || n < 0 || n > 65535)
+                    return usage_error("--padding needs a texel count or 'fill'");
                 single.options.padding = static_cast<int>(n);
             }
         } else if (!a.empty() && a[0] == '-') {
@@ -182,7 +189,8 @@ int run_bake_command(const std::vector<std::string>& args) {
     io::Project project;
     std::vector<std::string> warnings;
     if (single_mode) {
-        if (!project_path.empty()) return usage_error("give either a project file or --model/--detail, not both");
+        if (!project_path.empty())
+            return usage_error("give either a project file or --model/--detail, not both");
         if (model.empty()) return usage_error("--model is missing");
         if (detail.empty()) return usage_error("--detail is missing");
         if (!have_center) return usage_error("--center is missing");
@@ -236,9 +244,10 @@ int run_bake_command(const std::vector<std::string>& args) {
             s["texelsWritten"] = r.texels_written;
             s["images"] = json::array();
             for (const ImageReport& ir : r.images) {
-                s["images"].push_back({{"image", result.model.images[static_cast<std::size_t>(ir.image)].name},
-                                       {"facesStamped", ir.faces_stamped},
-                                       {"texelsWritten", ir.texels_written}});
+                s["images"].push_back(
+                    {{"image", result.model.images[static_cast<std::size_t>(ir.image)].name},
+                     {"facesStamped", ir.faces_stamped},
+                     {"texelsWritten", ir.texels_written}});
             }
             s["warnings"] = json::array();
             for (const Warning& w : r.warnings) s["warnings"].push_back(warning_json(w));
@@ -246,7 +255,9 @@ int run_bake_command(const std::vector<std::string>& args) {
         }
         j["outputs"] = json::array();
         for (const BakeOutput& o : result.outputs) {
-            j["outputs"].push_back({{"image", result.model.images[static_cast<std::size_t>(o.image)].name}, {"path", o.path}});
+            j["outputs"].push_back(
+                {{"image", result.model.images[static_cast<std::size_t>(o.image)].name},
+                 {"path", o.path}});
         }
         j["warnings"] = result.warnings;
         std::cout << j.dump(2) << "\n";
@@ -255,15 +266,17 @@ int run_bake_command(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < report.stitches.size(); ++i) {
         const StitchReport& r = report.stitches[i];
         if (!as_json) {
-            std::fprintf(stderr, "stitch '%s': %zu faces selected, %zu texels written\n", result.stitch_names[i].c_str(),
-                         r.faces_selected, r.texels_written);
+            std::fprintf(stderr, "stitch '%s': %zu faces selected, %zu texels written\n",
+                         result.stitch_names[i].c_str(), r.faces_selected, r.texels_written);
         }
         for (const Warning& w : r.warnings) {
-            std::fprintf(stderr, "warning: stitch '%s': %s\n", result.stitch_names[i].c_str(), w.message.c_str());
+            std::fprintf(stderr, "warning: stitch '%s': %s\n", result.stitch_names[i].c_str(),
+                         w.message.c_str());
         }
     }
     if (!as_json) {
-        for (const BakeOutput& o : result.outputs) std::fprintf(stderr, "wrote %s\n", o.path.c_str());
+        for (const BakeOutput& o : result.outputs)
+            std::fprintf(stderr, "wrote %s\n", o.path.c_str());
         if (result.outputs.empty()) std::fprintf(stderr, "no texture changed; nothing written\n");
     }
     return kExitOk;
@@ -273,14 +286,16 @@ int run_info_command(const std::vector<std::string>& args) {
     std::string path;
     bool as_json = false;
     for (const std::string& a : args) {
-        if (a == "--json") as_json = true;
+        if (a == "--json")
+            as_json = true;
         else if (a == "-h" || a == "--help") {
             std::fputs(usage_text().c_str(), stdout);
             return kExitOk;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "texstitch info: unknown option %s\n", a.c_str());
             return kExitUsage;
-        } else path = a;
+        } else
+            path = a;
     }
     if (path.empty()) {
         std::fprintf(stderr, "texstitch info: no model given\n");
@@ -310,7 +325,9 @@ int run_info_command(const std::vector<std::string>& args) {
     j["images"] = json::array();
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
-        j["images"].push_back({{"name", model.images[i].name}, {"width", s.width}, {"height", s.height},
+        j["images"].push_back({{"name", model.images[i].name},
+                               {"width", s.width},
+                               {"height", s.height},
                                {"embedded", model.images[i].path.empty()}});
     }
     j["materials"] = json::array();
@@ -319,7 +336,9 @@ int run_info_command(const std::vector<std::string>& args) {
         mj["name"] = m.name;
         for (int c = 0; c < kChannelCount; ++c) {
             const int image = m.channels[static_cast<std::size_t>(c)].image;
-            if (image >= 0) mj[channel_name(static_cast<Channel>(c))] = model.images[static_cast<std::size_t>(image)].name;
+            if (image >= 0)
+                mj[channel_name(static_cast<Channel>(c))] =
+                    model.images[static_cast<std::size_t>(image)].name;
         }
         j["materials"].push_back(mj);
     }
@@ -327,9 +346,11 @@ int run_info_command(const std::vector<std::string>& args) {
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
-    std::printf("%s: %zu triangles in %zu primitives\n", path.c_str(), triangles, model.scene.primitives.size());
-    std::printf("bounds: (%g, %g, %g) to (%g, %g, %g)\n", static_cast<double>(lo.x), static_cast<double>(lo.y),
-                static_cast<double>(lo.z), static_cast<double>(hi.x), static_cast<double>(hi.y), static_cast<double>(hi.z));
+    std::printf("%s: %zu triangles in %zu primitives\n", path.c_str(), triangles,
+                model.scene.primitives.size());
+    std::printf("bounds: (%g, %g, %g) to (%g, %g, %g)\n", static_cast<double>(lo.x),
+                static_cast<double>(lo.y), static_cast<double>(lo.z), static_cast<double>(hi.x),
+                static_cast<double>(hi.y), static_cast<double>(hi.z));
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
         std::printf("image %zu: %s %dx%d%s\n", i, model.images[i].name.c_str(), s.width, s.height,

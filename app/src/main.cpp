@@ -8,10 +8,12 @@
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && args[0] == "bake") {
-        return texstitch::app::run_bake_command(std::vector<std::string>(args.begin() + 1, args.end()));
+        return texstitch::app::run_bake_command(
+            std::vector<std::string>(args.begin() + 1, args.end()));
     }
     if (!args.empty() && args[0] == "info") {
-        return texstitch::app::run_info_command(std::vector<std::string>(args.begin() + 1, args.end()));
+        return texstitch::app::run_info_command(
+            std::vector<std::string>(args.begin() + 1, args.end()));
     }
     if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
         std::fputs(texstitch::app::usage_text().c_str(), stdout);
@@ -22,6 +24,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     std::fprintf(stderr,
-                 "texstitch: the editor is not part of this build yet; use `texstitch bake` (see texstitch --help)\n");
+                 "texstitch: the editor is not part of this build yet; use `texstitch bake` (see "
+                 "texstitch --help)\n");
     return 2;
 }

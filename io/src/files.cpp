@@ -14,25 +14,31 @@ namespace fs = std::filesystem;
 
 namespace texstitch::io {
 
-std::string file_name(const std::string& path) { return fs::path(path).filename().string(); }
+std::string file_name(const std::string& path) {
+    return fs::path(path).filename().string();
+}
 
 std::string lower_extension(const std::string& path) {
     std::string e = fs::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return e;
 }
 
-std::string read_file(const std::string& path, std::vector<std::uint8_t>* out, std::uint64_t max_bytes) {
+std::string read_file(const std::string& path, std::vector<std::uint8_t>* out,
+                      std::uint64_t max_bytes) {
     std::error_code ec;
     if (!fs::exists(path, ec)) return path + ": file not found";
     if (fs::is_directory(path, ec)) return path + ": is a directory, not a file";
     const std::uintmax_t size = fs::file_size(path, ec);
     if (ec) return path + ": cannot read its size (" + ec.message() + ")";
-    if (size > max_bytes) return path + ": file is larger than the " + std::to_string(max_bytes >> 20) + " MiB limit";
+    if (size > max_bytes)
+        return path + ": file is larger than the " + std::to_string(max_bytes >> 20) + " MiB limit";
     std::ifstream in(path, std::ios::binary);
     if (!in) return path + ": cannot open (" + std::strerror(errno) + ")";
     out->resize(static_cast<std::size_t>(size));
-    if (size > 0 && !in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size))) {
+    if (size > 0 &&
+        !in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size))) {
         return path + ": read failed";
     }
     return {};
@@ -51,7 +57,8 @@ std::string write_file_atomic(const std::string& path, const std::vector<std::ui
     {
         std::FILE* f = std::fopen(tmp.c_str(), "wb");
         if (!f) return path + ": cannot create a file there (" + std::strerror(errno) + ")";
-        const bool ok = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+        const bool ok =
+            bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
         const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
         std::fclose(f);
         if (!ok || !flushed) {

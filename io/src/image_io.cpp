@@ -13,7 +13,8 @@ namespace texstitch::io {
 
 namespace {
 
-std::string oiio_error(const std::string& name, const std::string& what, const std::string& detail) {
+std::string oiio_error(const std::string& name, const std::string& what,
+                       const std::string& detail) {
     std::string d = detail;
     while (!d.empty() && (d.back() == '\n' || d.back() == ' ')) d.pop_back();
     for (char& c : d) {
@@ -23,11 +24,12 @@ std::string oiio_error(const std::string& name, const std::string& what, const s
 }
 
 bool is_linear_name(const std::string& cs) {
-    return cs == "Linear" || cs == "linear" || cs == "scene_linear" || cs == "lin_srgb" || cs == "lin_rec709" ||
-           cs == "ACEScg" || cs == "Raw" || cs == "raw";
+    return cs == "Linear" || cs == "linear" || cs == "scene_linear" || cs == "lin_srgb" ||
+           cs == "lin_rec709" || cs == "ACEScg" || cs == "Raw" || cs == "raw";
 }
 
-std::string open_input(const std::string& name, OIIO::Filesystem::IOProxy* proxy, std::unique_ptr<OIIO::ImageInput>* in) {
+std::string open_input(const std::string& name, OIIO::Filesystem::IOProxy* proxy,
+                       std::unique_ptr<OIIO::ImageInput>* in) {
     // Keep alpha straight, as files store it: OpenImageIO would otherwise premultiply on read
     // (and un-premultiply on write), which changes the bytes of every RGBA texture.
     OIIO::ImageSpec config;
@@ -49,8 +51,8 @@ void fill_info(const OIIO::ImageInput& in, const std::string& name, ImageFileInf
     info->channels = spec.nchannels;
 }
 
-std::string decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy, Image* out, ImageFileInfo* info,
-                   const ImageLimits& limits) {
+std::string decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy, Image* out,
+                   ImageFileInfo* info, const ImageLimits& limits) {
     std::unique_ptr<OIIO::ImageInput> in;
     std::string err = open_input(name, proxy, &in);
     if (!err.empty()) return err;
@@ -58,12 +60,15 @@ std::string decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy, Im
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0) return name + ": image has no pixels";
     if (spec.width > limits.max_dimension || spec.height > limits.max_dimension ||
-        static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height) > limits.max_pixels) {
-        return name + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-               ", over the " + std::to_string(limits.max_dimension) + " pixel size limit";
+        static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height) >
+            limits.max_pixels) {
+        return name + ": image is " + std::to_string(spec.width) + "x" +
+               std::to_string(spec.height) + ", over the " + std::to_string(limits.max_dimension) +
+               " pixel size limit";
     }
     if (spec.nchannels < 1 || spec.nchannels > 4) {
-        return name + ": image has " + std::to_string(spec.nchannels) + " channels (1 to 4 are supported)";
+        return name + ": image has " + std::to_string(spec.nchannels) +
+               " channels (1 to 4 are supported)";
     }
     if (spec.depth > 1) return name + ": volume images are not supported";
     Image img;
@@ -83,8 +88,9 @@ std::string decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy, Im
     }
     const bool float_data = spec.format.is_floating_point();
     const std::string& cs = info->colour_space;
-    img.encoding = (is_linear_name(cs) || (float_data && cs.find("sRGB") == std::string::npos)) ? Encoding::Linear
-                                                                                                 : Encoding::SRGB;
+    img.encoding = (is_linear_name(cs) || (float_data && cs.find("sRGB") == std::string::npos))
+                       ? Encoding::Linear
+                       : Encoding::SRGB;
     img.pixels.resize(static_cast<std::size_t>(img.width) * img.height * pixel_bytes(img));
     if (!in->read_image(0, 0, 0, spec.nchannels, type, img.pixels.data())) {
         return oiio_error(name, "corrupt or truncated image data", in->geterror());
@@ -116,25 +122,28 @@ std::string read_image_info(const std::vector<std::uint8_t>& bytes, const std::s
     return {};
 }
 
-std::string read_image(const std::string& path, Image* out, ImageFileInfo* info, const ImageLimits& limits) {
+std::string read_image(const std::string& path, Image* out, ImageFileInfo* info,
+                       const ImageLimits& limits) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return path + ": file not found";
     return decode(path, nullptr, out, info, limits);
 }
 
-std::string read_image(const std::vector<std::uint8_t>& bytes, const std::string& hint_name, Image* out,
-                       ImageFileInfo* info, const ImageLimits& limits) {
+std::string read_image(const std::vector<std::uint8_t>& bytes, const std::string& hint_name,
+                       Image* out, ImageFileInfo* info, const ImageLimits& limits) {
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     return decode(hint_name, &proxy, out, info, limits);
 }
 
-std::string write_image_atomic(const std::string& path, const Image& image, const ImageFileInfo& like) {
+std::string write_image_atomic(const std::string& path, const Image& image,
+                               const ImageFileInfo& like) {
     const std::string problem = validate_image(image);
     if (!problem.empty()) return path + ": " + problem;
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
     if (!out) return oiio_error(path, "no writer for this file type", OIIO::geterror());
     OIIO::TypeDesc file_type(like.file_type.empty() ? "uint8" : like.file_type.c_str());
-    if (!out->supports("channelformats") && file_type == OIIO::TypeDesc::UNKNOWN) file_type = OIIO::TypeDesc::UINT8;
+    if (!out->supports("channelformats") && file_type == OIIO::TypeDesc::UNKNOWN)
+        file_type = OIIO::TypeDesc::UINT8;
     OIIO::ImageSpec spec(image.width, image.height, image.channels, file_type);
     if (!like.colour_space.empty()) spec.attribute("oiio:ColorSpace", like.colour_space);
     if (like.format == "jpeg") {

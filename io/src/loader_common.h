@@ -16,7 +16,8 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
 std::string finish_images(const std::string& model_name, Model* model, const LoadLimits& limits);
 
 // TRIANGLES (4), TRIANGLE_STRIP (5) or TRIANGLE_FAN (6) index lists to a triangle list.
-void triangles_from(int mode, const std::vector<std::uint32_t>& raw, std::vector<std::uint32_t>* out);
+void triangles_from(int mode, const std::vector<std::uint32_t>& raw,
+                    std::vector<std::uint32_t>* out);
 
 std::string first_line(const std::string& text);
 

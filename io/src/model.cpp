@@ -16,17 +16,22 @@ std::string first_line(const std::string& text) {
     return s;
 }
 
-void triangles_from(int mode, const std::vector<std::uint32_t>& raw, std::vector<std::uint32_t>* out) {
+void triangles_from(int mode, const std::vector<std::uint32_t>& raw,
+                    std::vector<std::uint32_t>* out) {
     out->clear();
     if (mode == 5) {  // strip
         for (std::size_t i = 2; i < raw.size(); ++i) {
-            if (i % 2 == 0) out->insert(out->end(), {raw[i - 2], raw[i - 1], raw[i]});
-            else out->insert(out->end(), {raw[i - 1], raw[i - 2], raw[i]});
+            if (i % 2 == 0)
+                out->insert(out->end(), {raw[i - 2], raw[i - 1], raw[i]});
+            else
+                out->insert(out->end(), {raw[i - 1], raw[i - 2], raw[i]});
         }
     } else if (mode == 6) {  // fan
-        for (std::size_t i = 2; i < raw.size(); ++i) out->insert(out->end(), {raw[0], raw[i - 1], raw[i]});
+        for (std::size_t i = 2; i < raw.size(); ++i)
+            out->insert(out->end(), {raw[0], raw[i - 1], raw[i]});
     } else {
-        out->assign(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(raw.size() - raw.size() % 3));
+        out->assign(raw.begin(),
+                    raw.begin() + static_cast<std::ptrdiff_t>(raw.size() - raw.size() % 3));
     }
 }
 
@@ -51,8 +56,8 @@ std::string finish_images(const std::string& model_name, Model* model, const Loa
         if (info.width <= 0 || info.height <= 0 || info.width > limits.max_image_dimension ||
             info.height > limits.max_image_dimension) {
             return model_name + ": texture " + mi.name + " is " + std::to_string(info.width) + "x" +
-                   std::to_string(info.height) + ", outside the 1.." + std::to_string(limits.max_image_dimension) +
-                   " pixel size limit";
+                   std::to_string(info.height) + ", outside the 1.." +
+                   std::to_string(limits.max_image_dimension) + " pixel size limit";
         }
         scene.image_sizes[i] = {info.width, info.height};
     }

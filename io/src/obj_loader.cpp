@@ -15,7 +15,8 @@ namespace texstitch::io {
 std::string load_obj(const std::string& path, Model* out, const LoadLimits& limits) {
     const std::string name = file_name(path);
     std::error_code ec;
-    if (fs::file_size(path, ec) > limits.max_file_bytes) return name + ": file is larger than the size limit";
+    if (fs::file_size(path, ec) > limits.max_file_bytes)
+        return name + ": file is larger than the size limit";
     const std::string dir = fs::path(path).parent_path().string();
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
@@ -23,11 +24,13 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
     config.mtl_search_path = dir;
     tinyobj::ObjReader reader;
     if (!reader.ParseFromFile(path, config)) {
-        return name + ": " + first_line(reader.Error().empty() ? "not a valid OBJ file" : reader.Error());
+        return name + ": " +
+               first_line(reader.Error().empty() ? "not a valid OBJ file" : reader.Error());
     }
     Model model;
     model.path = path;
-    if (!reader.Warning().empty()) model.warnings.push_back(name + ": " + first_line(reader.Warning()));
+    if (!reader.Warning().empty())
+        model.warnings.push_back(name + ": " + first_line(reader.Warning()));
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     Scene& scene = model.scene;
 
@@ -50,7 +53,8 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
         Material mat;
         mat.name = m.name;
         mat.channels[static_cast<int>(Channel::BaseColor)].image = image_for(m.diffuse_texname);
-        mat.channels[static_cast<int>(Channel::Normal)].image = image_for(!m.normal_texname.empty() ? m.normal_texname : m.bump_texname);
+        mat.channels[static_cast<int>(Channel::Normal)].image =
+            image_for(!m.normal_texname.empty() ? m.normal_texname : m.bump_texname);
         mat.channels[static_cast<int>(Channel::Emissive)].image = image_for(m.emissive_texname);
         scene.materials.push_back(mat);
     }
@@ -77,17 +81,24 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
             }
             for (unsigned k = 0; k < 3; ++k) {
                 const tinyobj::index_t idx = mesh.indices[offset + k];
-                if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) * 3 + 2 >= attrib.vertices.size()) {
-                    return name + ": face " + std::to_string(f) + " of shape '" + shape.name + "' uses a vertex that does not exist";
+                if (idx.vertex_index < 0 ||
+                    static_cast<std::size_t>(idx.vertex_index) * 3 + 2 >= attrib.vertices.size()) {
+                    return name + ": face " + std::to_string(f) + " of shape '" + shape.name +
+                           "' uses a vertex that does not exist";
                 }
                 const auto vi = static_cast<std::size_t>(idx.vertex_index);
-                prim.positions.emplace_back(attrib.vertices[vi * 3], attrib.vertices[vi * 3 + 1], attrib.vertices[vi * 3 + 2]);
-                if (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) * 3 + 2 < attrib.normals.size()) {
+                prim.positions.emplace_back(attrib.vertices[vi * 3], attrib.vertices[vi * 3 + 1],
+                                            attrib.vertices[vi * 3 + 2]);
+                if (idx.normal_index >= 0 &&
+                    static_cast<std::size_t>(idx.normal_index) * 3 + 2 < attrib.normals.size()) {
                     const auto ni = static_cast<std::size_t>(idx.normal_index);
-                    prim.normals.emplace_back(attrib.normals[ni * 3], attrib.normals[ni * 3 + 1], attrib.normals[ni * 3 + 2]);
+                    prim.normals.emplace_back(attrib.normals[ni * 3], attrib.normals[ni * 3 + 1],
+                                              attrib.normals[ni * 3 + 2]);
                 }
                 glm::vec2 uv(0.0f);
-                if (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) * 2 + 1 < attrib.texcoords.size()) {
+                if (idx.texcoord_index >= 0 &&
+                    static_cast<std::size_t>(idx.texcoord_index) * 2 + 1 <
+                        attrib.texcoords.size()) {
                     const auto ti = static_cast<std::size_t>(idx.texcoord_index);
                     uv = {attrib.texcoords[ti * 2], 1.0f - attrib.texcoords[ti * 2 + 1]};
                     any_uv = true;
@@ -102,10 +113,13 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
             triangles += prim.indices.size() / 3;
             scene.primitives.push_back(std::move(prim));
         }
-        if (triangles > limits.max_triangles) return name + ": more than " + std::to_string(limits.max_triangles) + " triangles";
+        if (triangles > limits.max_triangles)
+            return name + ": more than " + std::to_string(limits.max_triangles) + " triangles";
     }
     if (scene.primitives.empty()) return name + ": the file has no triangle faces";
-    if (!any_uv) return name + ": no face has texture coordinates (vt), so there is no texture to stitch into";
+    if (!any_uv)
+        return name +
+               ": no face has texture coordinates (vt), so there is no texture to stitch into";
     std::string err = finish_images(name, &model, limits);
     if (!err.empty()) return err;
     *out = std::move(model);

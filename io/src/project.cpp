@@ -20,12 +20,16 @@ struct Parser {
     std::string name;
     std::vector<std::string>* warnings;
 
-    std::string fail(const std::string& field, const std::string& what) const { return name + ": " + field + " " + what; }
+    std::string fail(const std::string& field, const std::string& what) const {
+        return name + ": " + field + " " + what;
+    }
 
     std::string numbers(const json& v, const std::string& field, std::size_t n, float* out) const {
-        if (!v.is_array() || v.size() != n) return fail(field, "must be an array of " + std::to_string(n) + " numbers");
+        if (!v.is_array() || v.size() != n)
+            return fail(field, "must be an array of " + std::to_string(n) + " numbers");
         for (std::size_t i = 0; i < n; ++i) {
-            if (!v[i].is_number()) return fail(field, "must be an array of " + std::to_string(n) + " numbers");
+            if (!v[i].is_number())
+                return fail(field, "must be an array of " + std::to_string(n) + " numbers");
             const double d = v[i].get<double>();
             if (!std::isfinite(d)) return fail(field, "holds a value that is not a finite number");
             out[i] = static_cast<float>(d);
@@ -49,17 +53,21 @@ struct Parser {
         return {};
     }
 
-    std::string stitch(const json& s, const std::string& at, std::size_t index, ProjectStitch* out) const {
+    std::string stitch(const json& s, const std::string& at, std::size_t index,
+                       ProjectStitch* out) const {
         if (!s.is_object()) return fail(at, "must be an object");
-        static const std::set<std::string> known = {"name", "detail", "target", "center", "rotation", "size",
-                                                    "opacity", "facing", "occlusion", "blend", "angleFade",
-                                                    "depthFade", "padding", "visible"};
+        static const std::set<std::string> known = {
+            "name",   "detail",    "target", "center",    "rotation",  "size",    "opacity",
+            "facing", "occlusion", "blend",  "angleFade", "depthFade", "padding", "visible"};
         for (auto it = s.begin(); it != s.end(); ++it) {
-            if (!known.count(it.key())) warnings->push_back(name + ": " + at + "." + it.key() + " is not a field texstitch knows; ignored");
+            if (!known.count(it.key()))
+                warnings->push_back(name + ": " + at + "." + it.key() +
+                                    " is not a field texstitch knows; ignored");
         }
         std::string e;
         out->name = "stitch " + std::to_string(index + 1);
-        if (s.contains("name") && !(e = string(s["name"], at + ".name", &out->name)).empty()) return e;
+        if (s.contains("name") && !(e = string(s["name"], at + ".name", &out->name)).empty())
+            return e;
         if (!s.contains("detail")) return fail(at, "has no 'detail' image");
         if (!(e = string(s["detail"], at + ".detail", &out->detail)).empty()) return e;
         if (out->detail.empty()) return fail(at + ".detail", "is empty");
@@ -67,7 +75,10 @@ struct Parser {
             std::string t;
             if (!(e = string(s["target"], at + ".target", &t)).empty()) return e;
             if (!parse_channel(t, &out->options.target)) {
-                return fail(at + ".target", "is '" + t + "'; expected baseColor, normal, metallicRoughness, occlusion or emissive");
+                return fail(
+                    at + ".target",
+                    "is '" + t +
+                        "'; expected baseColor, normal, metallicRoughness, occlusion or emissive");
             }
         }
         float v[4];
@@ -82,26 +93,38 @@ struct Parser {
         if (!(e = numbers(s["size"], at + ".size", 3, v)).empty()) return e;
         out->box.size = {v[0], v[1], v[2]};
         StitchOptions& o = out->options;
-        if (s.contains("opacity") && !(e = number(s["opacity"], at + ".opacity", &o.opacity)).empty()) return e;
-        if (s.contains("facing") && !(e = boolean(s["facing"], at + ".facing", &o.facing)).empty()) return e;
-        if (s.contains("occlusion") && !(e = boolean(s["occlusion"], at + ".occlusion", &o.occlusion)).empty()) return e;
-        if (s.contains("visible") && !(e = boolean(s["visible"], at + ".visible", &out->visible)).empty()) return e;
+        if (s.contains("opacity") &&
+            !(e = number(s["opacity"], at + ".opacity", &o.opacity)).empty())
+            return e;
+        if (s.contains("facing") && !(e = boolean(s["facing"], at + ".facing", &o.facing)).empty())
+            return e;
+        if (s.contains("occlusion") &&
+            !(e = boolean(s["occlusion"], at + ".occlusion", &o.occlusion)).empty())
+            return e;
+        if (s.contains("visible") &&
+            !(e = boolean(s["visible"], at + ".visible", &out->visible)).empty())
+            return e;
         if (s.contains("blend")) {
             std::string b;
             if (!(e = string(s["blend"], at + ".blend", &b)).empty()) return e;
-            if (!parse_blend_mode(b, &o.blend)) return fail(at + ".blend", "is '" + b + "'; expected over, multiply, screen, overlay or add");
+            if (!parse_blend_mode(b, &o.blend))
+                return fail(at + ".blend",
+                            "is '" + b + "'; expected over, multiply, screen, overlay or add");
         }
         if (s.contains("angleFade")) {
             if (!(e = numbers(s["angleFade"], at + ".angleFade", 2, v)).empty()) return e;
             o.angle_fade_start = v[0];
             o.angle_fade_end = v[1];
         }
-        if (s.contains("depthFade") && !(e = number(s["depthFade"], at + ".depthFade", &o.depth_fade)).empty()) return e;
+        if (s.contains("depthFade") &&
+            !(e = number(s["depthFade"], at + ".depthFade", &o.depth_fade)).empty())
+            return e;
         if (s.contains("padding")) {
             const json& p = s["padding"];
             if (p.is_string() && p.get<std::string>() == "fill") {
                 o.padding = kPaddingFill;
-            } else if (p.is_number_integer() && p.get<long long>() >= 0 && p.get<long long>() <= 65535) {
+            } else if (p.is_number_integer() && p.get<long long>() >= 0 &&
+                       p.get<long long>() <= 65535) {
                 o.padding = static_cast<int>(p.get<long long>());
             } else {
                 return fail(at + ".padding", "must be a texel count from 0 to 65535, or \"fill\"");
@@ -115,8 +138,9 @@ struct Parser {
 
 }  // namespace
 
-std::string parse_project(const std::string& text, const std::string& name, const std::string& directory,
-                          Project* out, std::vector<std::string>* warnings) {
+std::string parse_project(const std::string& text, const std::string& name,
+                          const std::string& directory, Project* out,
+                          std::vector<std::string>* warnings) {
     std::vector<std::string> local;
     if (!warnings) warnings = &local;
     json doc;
@@ -127,11 +151,13 @@ std::string parse_project(const std::string& text, const std::string& name, cons
     }
     Parser p{name, warnings};
     if (!doc.is_object()) return name + ": a project must be a JSON object";
-    if (!doc.contains("version")) return name + ": has no 'version' (this texstitch reads version 1)";
+    if (!doc.contains("version"))
+        return name + ": has no 'version' (this texstitch reads version 1)";
     if (!doc["version"].is_number_integer()) return p.fail("version", "must be an integer");
     const long long version = doc["version"].get<long long>();
     if (version != kProjectVersion) {
-        return name + ": version " + std::to_string(version) + " is not one this texstitch reads (it reads version 1)";
+        return name + ": version " + std::to_string(version) +
+               " is not one this texstitch reads (it reads version 1)";
     }
     Project project;
     project.version = static_cast<int>(version);
@@ -152,19 +178,22 @@ std::string parse_project(const std::string& text, const std::string& name, cons
     }
     for (auto it = doc.begin(); it != doc.end(); ++it) {
         if (it.key() != "version" && it.key() != "model" && it.key() != "stitches") {
-            warnings->push_back(name + ": " + it.key() + " is not a field texstitch knows; ignored");
+            warnings->push_back(name + ": " + it.key() +
+                                " is not a field texstitch knows; ignored");
         }
     }
     *out = std::move(project);
     return {};
 }
 
-std::string load_project(const std::string& path, Project* out, std::vector<std::string>* warnings) {
+std::string load_project(const std::string& path, Project* out,
+                         std::vector<std::string>* warnings) {
     std::vector<std::uint8_t> bytes;
     std::string e = read_file(path, &bytes, 64ull << 20);
     if (!e.empty()) return e;
     const std::string dir = fs::absolute(fs::path(path)).parent_path().lexically_normal().string();
-    return parse_project(std::string(bytes.begin(), bytes.end()), file_name(path), dir, out, warnings);
+    return parse_project(std::string(bytes.begin(), bytes.end()), file_name(path), dir, out,
+                         warnings);
 }
 
 std::string project_to_json(const Project& project) {
@@ -188,8 +217,10 @@ std::string project_to_json(const Project& project) {
         j["blend"] = blend_mode_name(o.blend);
         j["angleFade"] = {o.angle_fade_start, o.angle_fade_end};
         j["depthFade"] = o.depth_fade;
-        if (o.padding == kPaddingFill) j["padding"] = "fill";
-        else j["padding"] = o.padding;
+        if (o.padding == kPaddingFill)
+            j["padding"] = "fill";
+        else
+            j["padding"] = o.padding;
         j["visible"] = s.visible;
         doc["stitches"].push_back(j);
     }

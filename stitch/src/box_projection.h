@@ -14,7 +14,9 @@ struct BoxFrame {
     glm::vec3 box_from_world(const glm::vec3& p_world) const {
         return box_from_world_rotation * (p_world - center);
     }
-    glm::vec3 box_direction(const glm::vec3& v_world) const { return box_from_world_rotation * v_world; }
+    glm::vec3 box_direction(const glm::vec3& v_world) const {
+        return box_from_world_rotation * v_world;
+    }
     // Detail coordinates of a box-space point: s right, t down, both 0..1 across the front face.
     glm::vec2 detail_st(const glm::vec3& p_box) const {
         return {p_box.x / size.x + 0.5f, 0.5f - p_box.y / size.y};

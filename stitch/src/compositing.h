@@ -13,28 +13,37 @@ namespace texstitch::detail {
 
 inline float blend_channel(BlendMode mode, float dst, float src) {
     switch (mode) {
-        case BlendMode::Over: return src;
-        case BlendMode::Multiply: return dst * src;
-        case BlendMode::Screen: return dst + src - dst * src;
+        case BlendMode::Over:
+            return src;
+        case BlendMode::Multiply:
+            return dst * src;
+        case BlendMode::Screen:
+            return dst + src - dst * src;
         case BlendMode::Overlay:
             return dst <= 0.5f ? 2.0f * dst * src : 1.0f - 2.0f * (1.0f - dst) * (1.0f - src);
-        case BlendMode::Add: return dst + src;
+        case BlendMode::Add:
+            return dst + src;
     }
     return src;
 }
 
 // One channel of a stored texel as a linear float, and back. T is the storage type.
-template <PixelType T> struct TexelCodec;
-template <> struct TexelCodec<PixelType::U8> {
+template <PixelType T>
+struct TexelCodec;
+template <>
+struct TexelCodec<PixelType::U8> {
     using Stored = std::uint8_t;
-    static float load(Stored v, bool srgb) { return srgb ? srgb8().decode[v] : static_cast<float>(v) * (1.0f / 255.0f); }
+    static float load(Stored v, bool srgb) {
+        return srgb ? srgb8().decode[v] : static_cast<float>(v) * (1.0f / 255.0f);
+    }
     static Stored store(float l, bool srgb) {
         if (srgb) return srgb8().encode(l);
         const float v = l <= 0.0f ? 0.0f : (l >= 1.0f ? 1.0f : l);
         return static_cast<Stored>(v * 255.0f + 0.5f);
     }
 };
-template <> struct TexelCodec<PixelType::U16> {
+template <>
+struct TexelCodec<PixelType::U16> {
     using Stored = std::uint16_t;
     static float load(Stored v, bool srgb) {
         const float f = static_cast<float>(v) * (1.0f / 65535.0f);
@@ -46,10 +55,13 @@ template <> struct TexelCodec<PixelType::U16> {
         return static_cast<Stored>(v * 65535.0f + 0.5f);
     }
 };
-template <> struct TexelCodec<PixelType::F32> {
+template <>
+struct TexelCodec<PixelType::F32> {
     using Stored = float;
     static float load(Stored v, bool srgb) { return srgb ? srgb_to_linear(v) : v; }
-    static Stored store(float l, bool srgb) { return srgb ? linear_to_srgb(std::fmax(l, 0.0f)) : l; }
+    static Stored store(float l, bool srgb) {
+        return srgb ? linear_to_srgb(std::fmax(l, 0.0f)) : l;
+    }
 };
 
 // Composites premultiplied `src` (rgb * a, a) with extra `coverage` into the texel at `texel`
@@ -62,8 +74,9 @@ template <> struct TexelCodec<PixelType::F32> {
 #endif
 
 template <PixelType T>
-TEXSTITCH_INLINE bool composite_texel(typename TexelCodec<T>::Stored* texel, int channels, bool srgb, BlendMode mode,
-                            const glm::vec4& src, float coverage) {
+TEXSTITCH_INLINE bool composite_texel(typename TexelCodec<T>::Stored* texel, int channels,
+                                      bool srgb, BlendMode mode, const glm::vec4& src,
+                                      float coverage) {
     using Codec = TexelCodec<T>;
     const float a = src.a * coverage;
     if (!(a > 0.0f)) return false;

@@ -25,10 +25,18 @@ std::string prepare_detail(const Image& img, bool as_colour, DetailPyramid* out)
         detail::read_pixel(img, i, decode, v);
         glm::vec4 rgba;
         switch (img.channels) {
-            case 1: rgba = {v[0], v[0], v[0], 1.0f}; break;
-            case 2: rgba = {v[0], v[0], v[0], v[1]}; break;
-            case 3: rgba = {v[0], v[1], v[2], 1.0f}; break;
-            default: rgba = {v[0], v[1], v[2], v[3]}; break;
+            case 1:
+                rgba = {v[0], v[0], v[0], 1.0f};
+                break;
+            case 2:
+                rgba = {v[0], v[0], v[0], v[1]};
+                break;
+            case 3:
+                rgba = {v[0], v[1], v[2], 1.0f};
+                break;
+            default:
+                rgba = {v[0], v[1], v[2], v[3]};
+                break;
         }
         rgba = glm::clamp(rgba, 0.0f, 1.0f);
         level[i] = glm::vec4(glm::vec3(rgba) * rgba.a, rgba.a);
@@ -79,7 +87,8 @@ Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, const DetailP
     fp.major = major;
     if (!(major > 1.0f) || !std::isfinite(major)) return fp;  // magnification: bilinear
     // Direction of the major axis: eigenvector of J J^T for the larger eigenvalue.
-    glm::vec2 dir = std::fabs(b) > 1e-12f ? glm::vec2(b, mean + disc - a) : (a >= c ? glm::vec2(1, 0) : glm::vec2(0, 1));
+    glm::vec2 dir = std::fabs(b) > 1e-12f ? glm::vec2(b, mean + disc - a)
+                                          : (a >= c ? glm::vec2(1, 0) : glm::vec2(0, 1));
     dir = glm::normalize(dir);
     constexpr int kMaxTaps = 16;
     float width = std::fmax(minor, 1.0f);

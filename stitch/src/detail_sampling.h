@@ -29,7 +29,8 @@ struct Footprint {
 };
 
 // dst_dx, dst_dy: change of detail pixel coordinates per texel step in x and in y.
-Footprint make_footprint(const glm::vec2& dst_dx, const glm::vec2& dst_dy, const DetailPyramid& pyramid);
+Footprint make_footprint(const glm::vec2& dst_dx, const glm::vec2& dst_dy,
+                         const DetailPyramid& pyramid);
 
 // Bilinear sample of one level at level-pixel coordinates (pixel centres at +0.5), clamped to
 // the edge. Inline: it is the magnification path of every stamped texel.
@@ -61,7 +62,8 @@ inline glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, floa
         const float o = offset0 + static_cast<float>(k);
         const float x = px + fp.step.x * o, y = py + fp.step.y * o;
         glm::vec4 v = bilinear_sample(l0, x * fp.scale0.x, y * fp.scale0.y);
-        if (fp.blend > 0.0f) v += (bilinear_sample(l1, x * fp.scale1.x, y * fp.scale1.y) - v) * fp.blend;
+        if (fp.blend > 0.0f)
+            v += (bilinear_sample(l1, x * fp.scale1.x, y * fp.scale1.y) - v) * fp.blend;
         sum += v;
     }
     return fp.taps == 1 ? sum : sum / static_cast<float>(fp.taps);

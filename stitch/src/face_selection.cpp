@@ -12,7 +12,8 @@ bool separated(const glm::vec3& axis, const glm::vec3& a, const glm::vec3& b, co
                const glm::vec3& half) {
     const float pa = glm::dot(axis, a), pb = glm::dot(axis, b), pc = glm::dot(axis, c);
     const float lo = std::min({pa, pb, pc}), hi = std::max({pa, pb, pc});
-    const float r = half.x * std::fabs(axis.x) + half.y * std::fabs(axis.y) + half.z * std::fabs(axis.z);
+    const float r =
+        half.x * std::fabs(axis.x) + half.y * std::fabs(axis.y) + half.z * std::fabs(axis.z);
     return lo > r || hi < -r;
 }
 

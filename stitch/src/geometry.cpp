@@ -31,9 +31,10 @@ Geometry flatten_scene(const Scene& scene) {
     std::size_t t = 0;
     for (std::size_t pi = 0; pi < scene.primitives.size(); ++pi) {
         const Primitive& prim = scene.primitives[pi];
-        const Material* mat = (prim.material >= 0 && prim.material < static_cast<int>(scene.materials.size()))
-                                  ? &scene.materials[prim.material]
-                                  : nullptr;
+        const Material* mat =
+            (prim.material >= 0 && prim.material < static_cast<int>(scene.materials.size()))
+                ? &scene.materials[prim.material]
+                : nullptr;
         const std::size_t n = prim.indices.size() / 3;
         const bool has_normals = prim.normals.size() == prim.positions.size();
         for (std::size_t k = 0; k < n; ++k, ++t) {
@@ -65,12 +66,15 @@ Geometry flatten_scene(const Scene& scene) {
             if (!mat) continue;
             for (int c = 0; c < kChannelCount; ++c) {
                 const TextureBinding& b = mat->channels[c];
-                if (b.image < 0 || b.image >= static_cast<int>(scene.image_sizes.size()) || b.uv_set < 0 || b.uv_set >= static_cast<int>(prim.uv_sets.size())) continue;
+                if (b.image < 0 || b.image >= static_cast<int>(scene.image_sizes.size()) ||
+                    b.uv_set < 0 || b.uv_set >= static_cast<int>(prim.uv_sets.size()))
+                    continue;
                 const std::vector<glm::vec2>& uvs = prim.uv_sets[b.uv_set];
                 if (uvs.size() != prim.positions.size()) continue;
                 Geometry::ChannelUv& ch = g.channels[c];
                 ch.image[t] = b.image;
-                ch.wrap[t] = static_cast<std::uint8_t>(static_cast<int>(b.wrap_s) | (static_cast<int>(b.wrap_t) << 4));
+                ch.wrap[t] = static_cast<std::uint8_t>(static_cast<int>(b.wrap_s) |
+                                                       (static_cast<int>(b.wrap_t) << 4));
                 for (int corner = 0; corner < 3; ++corner) {
                     const glm::vec2 uv = uvs[prim.indices[k * 3 + corner]];
                     const glm::vec3 tuv = b.uv_transform * glm::vec3(uv, 1.0f);

@@ -12,7 +12,7 @@ namespace texstitch::detail {
 struct Geometry {
     std::size_t triangle_count = 0;
     std::vector<glm::vec3> positions;  // 3 per triangle, scene space
-    std::vector<glm::vec3> normals;    // 3 per triangle, scene space (geometric if the file has none)
+    std::vector<glm::vec3> normals;  // 3 per triangle, scene space (geometric if the file has none)
     std::vector<glm::vec3> tri_min, tri_max;  // scene-space bounds per triangle
     std::vector<FaceRef> faces;               // where each triangle came from
     struct ChannelUv {

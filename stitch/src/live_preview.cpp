@@ -11,20 +11,26 @@ namespace {
 
 bool same_layer(const StitchLayer& a, const StitchLayer& b) {
     const StitchOptions &x = a.options, &y = b.options;
-    return a.detail == b.detail && a.box.center == b.box.center && a.box.rotation == b.box.rotation &&
-           a.box.size == b.box.size && x.target == y.target && x.opacity == y.opacity && x.blend == y.blend &&
-           x.facing == y.facing && x.occlusion == y.occlusion && x.angle_fade_start == y.angle_fade_start &&
-           x.angle_fade_end == y.angle_fade_end && x.depth_fade == y.depth_fade && x.padding == y.padding;
+    return a.detail == b.detail && a.box.center == b.box.center &&
+           a.box.rotation == b.box.rotation && a.box.size == b.box.size && x.target == y.target &&
+           x.opacity == y.opacity && x.blend == y.blend && x.facing == y.facing &&
+           x.occlusion == y.occlusion && x.angle_fade_start == y.angle_fade_start &&
+           x.angle_fade_end == y.angle_fade_end && x.depth_fade == y.depth_fade &&
+           x.padding == y.padding;
 }
 
 void add_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r) {
     if (r.empty()) return;
-    auto it = std::find_if(list.begin(), list.end(), [&](const auto& p) { return p.first == image; });
-    if (it == list.end()) list.emplace_back(image, r);
-    else it->second = rect_union(it->second, r);
+    auto it =
+        std::find_if(list.begin(), list.end(), [&](const auto& p) { return p.first == image; });
+    if (it == list.end())
+        list.emplace_back(image, r);
+    else
+        it->second = rect_union(it->second, r);
 }
 
-bool overlaps(const std::vector<std::pair<int, Rect>>& a, const std::vector<std::pair<int, Rect>>& b) {
+bool overlaps(const std::vector<std::pair<int, Rect>>& a,
+              const std::vector<std::pair<int, Rect>>& b) {
     for (const auto& [ia, ra] : a) {
         for (const auto& [ib, rb] : b) {
             if (ia == ib && !rect_intersection(ra, rb).empty()) return true;
@@ -96,7 +102,8 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         for (const ImageReport& ir : r.images) {
             if (ir.texels_written == 0) continue;
             const ImageSize size = impl.geo.image_sizes[static_cast<std::size_t>(ir.image)];
-            add_rect(next[i].rects, ir.image, rect_grow(ir.changed, layers[i].options.padding, size.width, size.height));
+            add_rect(next[i].rects, ir.image,
+                     rect_grow(ir.changed, layers[i].options.padding, size.width, size.height));
         }
         report.stitches[i] = std::move(r);
     }

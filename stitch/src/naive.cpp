@@ -10,8 +10,8 @@
 
 namespace texstitch {
 
-std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Image& detail, const Box& box,
-                         Channel channel) {
+std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Image& detail,
+                         const Box& box, Channel channel) {
     const detail::Geometry g = detail::flatten_scene(scene);
     const detail::BoxFrame frame = detail::make_box_frame(box);
     const int c = static_cast<int>(channel);
@@ -26,19 +26,26 @@ std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Ima
             for (const detail::SelectedFace& f : faces) {
                 if (g.channels[c].image[f.triangle] != image) continue;
                 const glm::vec2* uv = &g.channels[c].uv[static_cast<std::size_t>(f.triangle) * 3];
-                const float area = (uv[1].x - uv[0].x) * (uv[2].y - uv[0].y) - (uv[2].x - uv[0].x) * (uv[1].y - uv[0].y);
+                const float area = (uv[1].x - uv[0].x) * (uv[2].y - uv[0].y) -
+                                   (uv[2].x - uv[0].x) * (uv[1].y - uv[0].y);
                 if (area == 0.0f) continue;
-                const float w0 = ((uv[1].x - p.x) * (uv[2].y - p.y) - (uv[2].x - p.x) * (uv[1].y - p.y)) / area;
-                const float w1 = ((uv[2].x - p.x) * (uv[0].y - p.y) - (uv[0].x - p.x) * (uv[2].y - p.y)) / area;
+                const float w0 =
+                    ((uv[1].x - p.x) * (uv[2].y - p.y) - (uv[2].x - p.x) * (uv[1].y - p.y)) / area;
+                const float w1 =
+                    ((uv[2].x - p.x) * (uv[0].y - p.y) - (uv[0].x - p.x) * (uv[2].y - p.y)) / area;
                 const float w2 = 1.0f - w0 - w1;
                 if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
                 const glm::vec3 q = w0 * f.box[0] + w1 * f.box[1] + w2 * f.box[2];
                 if (!frame.contains(q)) break;
                 const glm::vec2 st = frame.detail_st(q);
-                const int x = std::min(detail.width - 1, std::max(0, static_cast<int>(st.x * detail.width)));
-                const int y = std::min(detail.height - 1, std::max(0, static_cast<int>(st.y * detail.height)));
-                const std::uint8_t* s = detail.pixels.data() + (static_cast<std::size_t>(y) * detail.width + x) * dpx;
-                std::uint8_t* d = target.pixels.data() + (static_cast<std::size_t>(j) * target.width + i) * px;
+                const int x =
+                    std::min(detail.width - 1, std::max(0, static_cast<int>(st.x * detail.width)));
+                const int y = std::min(detail.height - 1,
+                                       std::max(0, static_cast<int>(st.y * detail.height)));
+                const std::uint8_t* s =
+                    detail.pixels.data() + (static_cast<std::size_t>(y) * detail.width + x) * dpx;
+                std::uint8_t* d =
+                    target.pixels.data() + (static_cast<std::size_t>(j) * target.width + i) * px;
                 for (std::size_t k = 0; k < std::min(px, dpx); ++k) d[k] = s[k];
                 ++written;
                 break;

@@ -14,11 +14,12 @@
 namespace texstitch::detail {
 
 class DepthMap {
-public:
+  public:
     DepthMap() = default;
     // Rasterises the occluders; resolution: cells along the longer box side. Reuses the
     // object's buffers, so keep one DepthMap across stitches.
-    void build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution, int threads = 1);
+    void build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders, int resolution,
+               int threads = 1);
     void clear() { width_ = height_ = 0; }
 
     // True if box-space point p on a surface with box-space unit normal n is the first hit.
@@ -26,7 +27,8 @@ public:
     // The same with the bias of a surface precomputed (per face).
     bool visible(const glm::vec3& p, float bias) const {
         if (width_ == 0) return true;
-        const float cx = (p.x - origin_.x) * inv_cell_ - 0.5f, cy = (p.y - origin_.y) * inv_cell_ - 0.5f;
+        const float cx = (p.x - origin_.x) * inv_cell_ - 0.5f,
+                    cy = (p.y - origin_.y) * inv_cell_ - 0.5f;
         // floor() by truncation: exact for cx > -1, and anything lower clamps to 0 either way.
         int x = static_cast<int>(cx + 1.0f) - 1, y = static_cast<int>(cy + 1.0f) - 1;
         x = x < 0 ? 0 : (x >= width_ ? width_ - 1 : x);
@@ -41,10 +43,10 @@ public:
     float bias(const glm::vec3& n) const;
     bool empty() const { return width_ == 0; }
 
-private:
+  private:
     int width_ = 0, height_ = 0;
     glm::vec2 origin_{0.0f};  // box xy of the map's corner
-    float cell_ = 1.0f;        // cell size in box units
+    float cell_ = 1.0f;       // cell size in box units
     float inv_cell_ = 1.0f;
     float depth_range_ = 1.0f;
     std::vector<float> depth_;

@@ -26,7 +26,7 @@ struct Srgb8 {
     // independent and the encode is branchless.
     static constexpr int kBuckets = 4096;
     float decode[256];
-    float threshold[256];               // linear value at which the code steps from k to k + 1
+    float threshold[256];                // linear value at which the code steps from k to k + 1
     std::uint8_t bucket_code[kBuckets];  // code at the start of each bucket
     float bucket_step[kBuckets];         // threshold[bucket_code[b]]
     Srgb8();
@@ -40,7 +40,9 @@ struct Srgb8 {
 
 // The codec's tables, built during static initialisation (no guard on the hot path).
 extern const Srgb8 kSrgb8;
-inline const Srgb8& srgb8() { return kSrgb8; }
+inline const Srgb8& srgb8() {
+    return kSrgb8;
+}
 
 // Reads channel values of pixel `index` as floats, 0..1 for integer types; decodes sRGB to
 // linear for the colour channels (not alpha) when `decode_srgb`.
@@ -51,11 +53,13 @@ inline void read_pixel(const Image& img, std::size_t index, bool decode_srgb, fl
         case PixelType::U8: {
             const std::uint8_t* p = img.pixels.data() + index * static_cast<std::size_t>(n);
             const Srgb8& s = srgb8();
-            for (int c = 0; c < n; ++c) out[c] = (decode_srgb && c < colour) ? s.decode[p[c]] : p[c] * (1.0f / 255.0f);
+            for (int c = 0; c < n; ++c)
+                out[c] = (decode_srgb && c < colour) ? s.decode[p[c]] : p[c] * (1.0f / 255.0f);
             break;
         }
         case PixelType::U16: {
-            const std::uint16_t* p = reinterpret_cast<const std::uint16_t*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
+            const std::uint16_t* p = reinterpret_cast<const std::uint16_t*>(img.pixels.data()) +
+                                     index * static_cast<std::size_t>(n);
             for (int c = 0; c < n; ++c) {
                 const float v = p[c] * (1.0f / 65535.0f);
                 out[c] = (decode_srgb && c < colour) ? srgb_to_linear(v) : v;
@@ -63,45 +67,10 @@ inline void read_pixel(const Image& img, std::size_t index, bool decode_srgb, fl
             break;
         }
         case PixelType::F32: {
-            const float* p = reinterpret_cast<const float*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
-            for (int c = 0; c < n; ++c) out[c] = (decode_srgb && c < colour) ? srgb_to_linear(p[c]) : p[c];
-            break;
-        }
-    }
-}
-
-// Writes the first `count` channels of pixel `index` from linear floats (the rest untouched).
-inline void write_pixel(Image& img, std::size_t index, bool encode_srgb, const float in[4], int count) {
-    const int n = img.channels;
-    const int colour = (n == 2 || n == 4) ? n - 1 : n;
-    switch (img.type) {
-        case PixelType::U8: {
-            std::uint8_t* p = img.pixels.data() + index * static_cast<std::size_t>(n);
-            const Srgb8& s = srgb8();
-            for (int c = 0; c < count; ++c) {
-                if (encode_srgb && c < colour) {
-                    p[c] = s.encode(in[c]);
-                } else {
-                    const float v = std::fmin(std::fmax(in[c], 0.0f), 1.0f);
-                    p[c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
-                }
-            }
-            break;
-        }
-        case PixelType::U16: {
-            std::uint16_t* p = reinterpret_cast<std::uint16_t*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
-            for (int c = 0; c < count; ++c) {
-                float v = (encode_srgb && c < colour) ? linear_to_srgb(std::fmax(in[c], 0.0f)) : in[c];
-                v = std::fmin(std::fmax(v, 0.0f), 1.0f);
-                p[c] = static_cast<std::uint16_t>(std::lround(v * 65535.0f));
-            }
-            break;
-        }
-        case PixelType::F32: {
-            float* p = reinterpret_cast<float*>(img.pixels.data()) + index * static_cast<std::size_t>(n);
-            for (int c = 0; c < count; ++c) {
-                p[c] = (encode_srgb && c < colour) ? linear_to_srgb(std::fmax(in[c], 0.0f)) : in[c];
-            }
+            const float* p = reinterpret_cast<const float*>(img.pixels.data()) +
+                             index * static_cast<std::size_t>(n);
+            for (int c = 0; c < n; ++c)
+                out[c] = (decode_srgb && c < colour) ? srgb_to_linear(p[c]) : p[c];
             break;
         }
     }

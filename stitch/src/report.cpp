@@ -11,8 +11,8 @@ namespace texstitch::detail {
 namespace {
 std::string format_point(const glm::vec3& p) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", static_cast<double>(p.x), static_cast<double>(p.y),
-                  static_cast<double>(p.z));
+    std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", static_cast<double>(p.x),
+                  static_cast<double>(p.y), static_cast<double>(p.z));
     return buf;
 }
 // Cheap reject before rasterising: can the triangle's texel bounds (wrapped) meet `r`?
@@ -22,15 +22,18 @@ bool axis_may_touch(float lo, float hi, int n, Wrap wrap, int r0, int r1) {
         const float shift = std::floor(lo / static_cast<float>(n)) * static_cast<float>(n);
         lo -= shift;
         hi -= shift;
-        if (hi > static_cast<float>(n) || wrap == Wrap::MirroredRepeat) return true;  // crosses a tile edge or mirrors
+        if (hi > static_cast<float>(n) || wrap == Wrap::MirroredRepeat)
+            return true;  // crosses a tile edge or mirrors
     }
     return hi >= static_cast<float>(r0) - 1.0f && lo <= static_cast<float>(r1) + 1.0f;
 }
 
 bool may_touch(const glm::vec2* uv, const glm::vec2& scale, Wrap ws, Wrap wt, const Rect& r) {
     const glm::vec2 a = uv[0] * scale, b = uv[1] * scale, c = uv[2] * scale;
-    return axis_may_touch(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), static_cast<int>(scale.x), ws, r.x0, r.x1) &&
-           axis_may_touch(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), static_cast<int>(scale.y), wt, r.y0, r.y1);
+    return axis_may_touch(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}),
+                          static_cast<int>(scale.x), ws, r.x0, r.x1) &&
+           axis_may_touch(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}),
+                          static_cast<int>(scale.y), wt, r.y0, r.y1);
 }
 
 }  // namespace
@@ -52,14 +55,18 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
     std::vector<std::uint8_t>& marks = scratch;
     for (const std::uint32_t t : candidates) {
         if (ch.image[t] != image) continue;
-        if (std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(t))) continue;
+        if (std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(t)))
+            continue;
         const glm::vec2* uv = &ch.uv[t * 3];
         const glm::vec2 scale(static_cast<float>(W), static_cast<float>(H));
-        if (!may_touch(uv, scale, static_cast<Wrap>(ch.wrap[t] & 0xF), static_cast<Wrap>(ch.wrap[t] >> 4), changed)) continue;
+        if (!may_touch(uv, scale, static_cast<Wrap>(ch.wrap[t] & 0xF),
+                       static_cast<Wrap>(ch.wrap[t] >> 4), changed))
+            continue;
         const UvTriangle tri = make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
         std::size_t hits = 0;
-        rasterize_uv(tri, W, H, static_cast<Wrap>(ch.wrap[t] & 0xF), static_cast<Wrap>(ch.wrap[t] >> 4), changed,
-                     0.0f, [&](int i, int j, float, float, float, float, float, bool inside) {
+        rasterize_uv(tri, W, H, static_cast<Wrap>(ch.wrap[t] & 0xF),
+                     static_cast<Wrap>(ch.wrap[t] >> 4), changed, 0.0f,
+                     [&](int i, int j, float, float, float, float, float, bool inside) {
                          std::uint8_t& m = marks[static_cast<std::size_t>(j) * W + i];
                          if (!inside || (m != 1 && m != 2)) return;
                          ++hits;
@@ -90,9 +97,10 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
     w.where_min = lo;
     w.where_max = hi;
     w.message = std::to_string(texels) + " stamped texels of " + label + " are also used by " +
-                std::to_string(w.face_count) + " faces that were not stamped (mirrored or overlapping UVs), around " +
-                format_point(centroid) + ", within " + format_point(lo) + " to " + format_point(hi) +
-                ": the detail will appear there too";
+                std::to_string(w.face_count) +
+                " faces that were not stamped (mirrored or overlapping UVs), around " +
+                format_point(centroid) + ", within " + format_point(lo) + " to " +
+                format_point(hi) + ": the detail will appear there too";
     out->push_back(std::move(w));
 }
 
@@ -122,9 +130,12 @@ void report_texel_density(const std::vector<FaceResult>& faces, const std::strin
     w.factor = median;
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "the texel density of %s is %.1fx below the detail's: each texel averages about %.1f x %.1f detail "
-                  "pixels, so the detail will blur; a larger target texture (or a smaller detail) would match",
-                  label.c_str(), static_cast<double>(median), static_cast<double>(median), static_cast<double>(median));
+                  "the texel density of %s is %.1fx below the detail's: each texel averages about "
+                  "%.1f x %.1f detail "
+                  "pixels, so the detail will blur; a larger target texture (or a smaller detail) "
+                  "would match",
+                  label.c_str(), static_cast<double>(median), static_cast<double>(median),
+                  static_cast<double>(median));
     w.message = buf;
     out->push_back(std::move(w));
 }

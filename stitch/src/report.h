@@ -15,9 +15,9 @@ struct FaceResult {
 };
 
 // Faces that use `image` in `channel`, were not stamped, and own (by texel centre) texels whose
-// centre a stamped face owns too (scratch == 1): mirrored or overlapping UVs, where the detail will appear too.
-// Only `candidates` (ascending triangle indices whose UVs may reach `changed`) are examined.
-// scratch is used for marking and restored before returning.
+// centre a stamped face owns too (scratch == 1): mirrored or overlapping UVs, where the detail will
+// appear too. Only `candidates` (ascending triangle indices whose UVs may reach `changed`) are
+// examined. scratch is used for marking and restored before returning.
 void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
                           std::vector<std::uint8_t>& scratch, const Rect& changed,
                           const std::vector<std::uint32_t>& stamped,

@@ -22,7 +22,8 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     state.resize(static_cast<std::size_t>(ww) * wh);
     bool any_gutter = false;
     for (int y = 0; y < wh; ++y) {
-        const std::uint8_t* cov = coverage.data() + static_cast<std::size_t>(y + window.y0) * W + window.x0;
+        const std::uint8_t* cov =
+            coverage.data() + static_cast<std::size_t>(y + window.y0) * W + window.x0;
         std::uint8_t* row = state.data() + static_cast<std::size_t>(y) * ww;
         for (int x = 0; x < ww; ++x) {
             row[x] = cov[x] != 0 ? 2 : 0;
@@ -80,7 +81,8 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
                     std::int32_t reach = f.reach;
                     if (reach >= 0) reach = reach >= 1 ? reach - 1 : -3;  // -3: out of reach
                     const int gx = nx + window.x0, gy = ny + window.y0;
-                    const bool in_region = gx >= region.x0 && gx < region.x1 && gy >= region.y0 && gy < region.y1;
+                    const bool in_region =
+                        gx >= region.x0 && gx < region.x1 && gy >= region.y0 && gy < region.y1;
                     if ((f.reach >= 1 || f.reach == -1) && in_region) {
                         std::memcpy(pixels + (static_cast<std::size_t>(gy) * W + gx) * px,
                                     pixels + static_cast<std::size_t>(f.from) * px, px);

@@ -25,20 +25,27 @@
 namespace texstitch {
 
 using detail::BoxFrame;
+using detail::FaceSetup;
 using detail::SelectedFace;
 using detail::UvTriangle;
-using detail::FaceSetup;
 
 namespace {
 
 // Per-stitch texel marks in ImageState::scratch.
-constexpr std::uint8_t kWritten = 1;  // stamped by the stitch being applied (a face owns its centre)
+constexpr std::uint8_t kWritten =
+    1;  // stamped by the stitch being applied (a face owns its centre)
 constexpr std::uint8_t kDecided = 3;  // centre owned by a stamped face that left it unchanged
 constexpr std::uint8_t kBorder = 4;   // stamped as a border texel (bilinear reach of a face)
-bool is_written(std::uint8_t mark) { return mark == kWritten || mark == kBorder; }
+bool is_written(std::uint8_t mark) {
+    return mark == kWritten || mark == kBorder;
+}
 
-Wrap wrap_s_of(std::uint8_t packed) { return static_cast<Wrap>(packed & 0xF); }
-Wrap wrap_t_of(std::uint8_t packed) { return static_cast<Wrap>(packed >> 4); }
+Wrap wrap_s_of(std::uint8_t packed) {
+    return static_cast<Wrap>(packed & 0xF);
+}
+Wrap wrap_t_of(std::uint8_t packed) {
+    return static_cast<Wrap>(packed >> 4);
+}
 
 // The stored texel range [lo, hi) that unwrapped texels [i0, i1) land on.
 void stored_range(int i0, int i1, int n, Wrap wrap, int* lo, int* hi) {
@@ -66,8 +73,10 @@ Rect stored_bounds(const UvTriangle& t, int w, int h, Wrap ws, Wrap wt) {
     const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y}) + 2.0f;
     if (!(hi_x - lo_x < 8.0f * w) || !(hi_y - lo_y < 8.0f * h)) return {};
     Rect r;
-    stored_range(static_cast<int>(std::floor(lo_x)), static_cast<int>(std::ceil(hi_x)), w, ws, &r.x0, &r.x1);
-    stored_range(static_cast<int>(std::floor(lo_y)), static_cast<int>(std::ceil(hi_y)), h, wt, &r.y0, &r.y1);
+    stored_range(static_cast<int>(std::floor(lo_x)), static_cast<int>(std::ceil(hi_x)), w, ws,
+                 &r.x0, &r.x1);
+    stored_range(static_cast<int>(std::floor(lo_y)), static_cast<int>(std::ceil(hi_y)), h, wt,
+                 &r.y0, &r.y1);
     return r.empty() ? Rect{} : r;
 }
 
@@ -94,7 +103,9 @@ std::string Stitcher::Impl::image_label(int image) const {
     return "image " + std::to_string(image);
 }
 
-const std::vector<std::uint8_t>& Stitcher::Impl::coverage(int image) { return state(image).coverage; }
+const std::vector<std::uint8_t>& Stitcher::Impl::coverage(int image) {
+    return state(image).coverage;
+}
 
 Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
     ImageState& s = states[static_cast<std::size_t>(image)];
@@ -110,13 +121,15 @@ Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
         if (ch.image.empty()) continue;
         for (std::size_t t = 0; t < geo.triangle_count; ++t) {
             if (ch.image[t] != image) continue;
-            const UvTriangle uv = uv_triangle(geo, c, static_cast<std::uint32_t>(t), size.width, size.height);
+            const UvTriangle uv =
+                uv_triangle(geo, c, static_cast<std::uint32_t>(t), size.width, size.height);
             std::uint8_t* cov = s.coverage.data();
-            detail::rasterize_uv(uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]), all, 0.5f,
-                                 [&](int i, int j, float, float, float, float, float, bool inside) {
-                                     std::uint8_t& v = cov[static_cast<std::size_t>(j) * size.width + i];
-                                     v = std::max<std::uint8_t>(v, inside ? 2 : 1);
-                                 });
+            detail::rasterize_uv(
+                uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]), all,
+                0.5f, [&](int i, int j, float, float, float, float, float, bool inside) {
+                    std::uint8_t& v = cov[static_cast<std::size_t>(j) * size.width + i];
+                    v = std::max<std::uint8_t>(v, inside ? 2 : 1);
+                });
         }
     }
     s.tiles_x = (size.width + kGutterTile - 1) / kGutterTile;
@@ -125,14 +138,17 @@ Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
     for (int y = 0; y < size.height; ++y) {
         const std::uint8_t* row = s.coverage.data() + static_cast<std::size_t>(y) * size.width;
         for (int x = 0; x < size.width; ++x) {
-            if (row[x] == 0) s.gutter_tiles[static_cast<std::size_t>(y / kGutterTile) * s.tiles_x + x / kGutterTile] = 1;
+            if (row[x] == 0)
+                s.gutter_tiles[static_cast<std::size_t>(y / kGutterTile) * s.tiles_x +
+                               x / kGutterTile] = 1;
         }
     }
     s.coverage_built = true;
     return s;
 }
 
-const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box, const BoxFrame& frame) {
+const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box,
+                                                              const BoxFrame& frame) {
     const bool same = selection_valid && box.center == selection_box.center &&
                       box.rotation == selection_box.rotation && box.size == selection_box.size;
     if (!same) {
@@ -167,7 +183,9 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
             std::uint64_t a, b;
             std::uint32_t slot;  // 3t + k
             bool left;           // the triangle's third corner lies left of a -> b
-            bool operator<(const Edge& o) const { return a != o.a ? a < o.a : (b != o.b ? b < o.b : slot < o.slot); }
+            bool operator<(const Edge& o) const {
+                return a != o.a ? a < o.a : (b != o.b ? b < o.b : slot < o.slot);
+            }
         };
         const auto key = [](const glm::vec2& v) {
             std::uint32_t x, y;
@@ -178,7 +196,8 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
         std::vector<Edge> edges;
         for (std::size_t t = 0; t < geo.triangle_count && !ch.image.empty(); ++t) {
             if (ch.image[t] != image) continue;
-            const UvTriangle uv = uv_triangle(geo, channel, static_cast<std::uint32_t>(t), size.width, size.height);
+            const UvTriangle uv =
+                uv_triangle(geo, channel, static_cast<std::uint32_t>(t), size.width, size.height);
             for (int k = 0; k < 3; ++k) {
                 glm::vec2 p = uv.xy[k], q = uv.xy[(k + 1) % 3];
                 std::uint64_t a = key(p), b = key(q);
@@ -188,7 +207,9 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
                 }
                 const glm::vec2 c = uv.xy[(k + 2) % 3];
                 const float side = (q.x - p.x) * (c.y - p.y) - (q.y - p.y) * (c.x - p.x);
-                edges.push_back({a, b, static_cast<std::uint32_t>(t * 3 + static_cast<std::size_t>(k)), side > 0.0f});
+                edges.push_back({a, b,
+                                 static_cast<std::uint32_t>(t * 3 + static_cast<std::size_t>(k)),
+                                 side > 0.0f});
             }
         }
         std::sort(edges.begin(), edges.end());
@@ -203,12 +224,15 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
             }
             for (std::size_t i = 0; i < edges.size();) {
                 std::size_t j = i;
-                while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+                while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b)
+                    ++j;
                 for (std::size_t m = i; m < j; ++m) {
                     for (std::size_t n = i; n < j; ++n) {
                         if (edges[m].left == edges[n].left) continue;
-                        if (fill) ac.triangles[cursor[edges[m].slot]++] = edges[n].slot / 3;
-                        else ++ac.start[edges[m].slot + 1];
+                        if (fill)
+                            ac.triangles[cursor[edges[m].slot]++] = edges[n].slot / 3;
+                        else
+                            ++ac.start[edges[m].slot + 1];
                     }
                 }
                 i = j;
@@ -221,7 +245,8 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
     for (FaceSetup& f : faces) {
         f.open_edges = false;
         for (int k = 0; k < 3 && !f.open_edges; ++k) {
-            const std::size_t slot = static_cast<std::size_t>(f.triangle) * 3 + static_cast<std::size_t>(k);
+            const std::size_t slot =
+                static_cast<std::size_t>(f.triangle) * 3 + static_cast<std::size_t>(k);
             bool closed = false;
             for (std::uint32_t i = ac.start[slot]; i < ac.start[slot + 1] && !closed; ++i) {
                 closed = stamped_in[ac.triangles[i]] == query;
@@ -231,7 +256,8 @@ void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSet
     }
 }
 
-std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel, const Rect& rect) {
+std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel,
+                                                          const Rect& rect) {
     ImageState& st = state(image);
     ImageState::Bins& b = st.bins[static_cast<std::size_t>(channel)];
     const detail::Geometry::ChannelUv& ch = geo.channels[channel];
@@ -244,11 +270,15 @@ std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel
         std::vector<std::uint32_t> count(bins + 1, 0);
         for (std::size_t t = 0; t < geo.triangle_count && !ch.image.empty(); ++t) {
             if (ch.image[t] != image) continue;
-            const UvTriangle uv = uv_triangle(geo, channel, static_cast<std::uint32_t>(t), size.width, size.height);
-            bounds[t] = uv.degenerate ? Rect{} : stored_bounds(uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]));
+            const UvTriangle uv =
+                uv_triangle(geo, channel, static_cast<std::uint32_t>(t), size.width, size.height);
+            bounds[t] = uv.degenerate ? Rect{}
+                                      : stored_bounds(uv, size.width, size.height,
+                                                      wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]));
             const Rect& r = bounds[t];
             for (int by = r.y0 / kBin; !r.empty() && by <= (r.y1 - 1) / kBin; ++by)
-                for (int bx = r.x0 / kBin; bx <= (r.x1 - 1) / kBin; ++bx) ++count[static_cast<std::size_t>(by) * b.bins_x + bx + 1];
+                for (int bx = r.x0 / kBin; bx <= (r.x1 - 1) / kBin; ++bx)
+                    ++count[static_cast<std::size_t>(by) * b.bins_x + bx + 1];
         }
         for (std::size_t i = 1; i <= bins; ++i) count[i] += count[i - 1];
         b.bin_start = count;
@@ -258,7 +288,8 @@ std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel
             const Rect& r = bounds[t];
             for (int by = r.y0 / kBin; !r.empty() && by <= (r.y1 - 1) / kBin; ++by)
                 for (int bx = r.x0 / kBin; bx <= (r.x1 - 1) / kBin; ++bx)
-                    b.triangles[count[static_cast<std::size_t>(by) * b.bins_x + bx]++] = static_cast<std::uint32_t>(t);
+                    b.triangles[count[static_cast<std::size_t>(by) * b.bins_x + bx]++] =
+                        static_cast<std::uint32_t>(t);
         }
         b.built = true;
     }
@@ -295,9 +326,12 @@ std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer)
         const Rect b = stored_bounds(uv, size.width, size.height, wrap_s_of(ch.wrap[f.triangle]),
                                      wrap_t_of(ch.wrap[f.triangle]));
         if (b.empty()) continue;
-        auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == image; });
-        if (it == out.end()) out.emplace_back(image, b);
-        else it->second = rect_union(it->second, b);
+        auto it =
+            std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == image; });
+        if (it == out.end())
+            out.emplace_back(image, b);
+        else
+            it->second = rect_union(it->second, b);
     }
     for (auto& [image, r] : out) {
         const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
@@ -311,7 +345,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     StitchReport report;
     const StitchOptions& opt = layer.options;
     report.error = validate_layer(layer.box, opt);
-    if (report.error.empty() && (!layer.detail || layer.detail->levels.empty())) report.error = "the stitch has no detail image";
+    if (report.error.empty() && (!layer.detail || layer.detail->levels.empty()))
+        report.error = "the stitch has no detail image";
     if (report.error.empty() && layer.detail->as_colour != is_colour_channel(opt.target)) {
         report.error = "the detail was prepared for the wrong kind of channel";
     }
@@ -336,7 +371,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     if (selected.empty()) {
         Warning w;
         w.kind = WarningKind::NothingHit;
-        w.message = std::string("the box touches no face that has a ") + channel_name(opt.target) + " texture";
+        w.message = std::string("the box touches no face that has a ") + channel_name(opt.target) +
+                    " texture";
         report.warnings.push_back(std::move(w));
         return report;
     }
@@ -354,16 +390,21 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             if (opt.facing && !f.facing) continue;
             const ImageSize size = geo.image_sizes[static_cast<std::size_t>(ch.image[f.triangle])];
             const glm::vec2* uv = &ch.uv[static_cast<std::size_t>(f.triangle) * 3];
-            const glm::vec3 span = glm::max(glm::abs(f.box[1] - f.box[0]), glm::abs(f.box[2] - f.box[0]));
-            const glm::vec2 uspan = glm::max(glm::abs(uv[1] - uv[0]), glm::abs(uv[2] - uv[0])) *
-                                    glm::vec2(static_cast<float>(size.width), static_cast<float>(size.height));
+            const glm::vec3 span =
+                glm::max(glm::abs(f.box[1] - f.box[0]), glm::abs(f.box[2] - f.box[0]));
+            const glm::vec2 uspan =
+                glm::max(glm::abs(uv[1] - uv[0]), glm::abs(uv[2] - uv[0])) *
+                glm::vec2(static_cast<float>(size.width), static_cast<float>(size.height));
             const float extent = std::max(span.x, span.y);
             if (extent > 0.0f) {
                 const float per_unit = std::max(uspan.x, uspan.y) / extent;
-                texels_across = std::max(texels_across, static_cast<int>(per_unit * std::max(frame.size.x, frame.size.y)));
+                texels_across =
+                    std::max(texels_across,
+                             static_cast<int>(per_unit * std::max(frame.size.x, frame.size.y)));
             }
         }
-        const int resolution = std::clamp(std::min(texels_across, std::max(l0.width, l0.height)), 128, 1024);
+        const int resolution =
+            std::clamp(std::min(texels_across, std::max(l0.width, l0.height)), 128, 1024);
         depth.build(frame, in_box, resolution, threads);
     }
 
@@ -372,7 +413,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     for (const SelectedFace& f : selected) {
         if (opt.facing && !f.facing) continue;
         const int image = ch.image[f.triangle];
-        if (std::find(image_order.begin(), image_order.end(), image) == image_order.end()) image_order.push_back(image);
+        if (std::find(image_order.begin(), image_order.end(), image) == image_order.end())
+            image_order.push_back(image);
     }
 
     const glm::mat3 rot = frame.box_from_world_rotation;
@@ -380,7 +422,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     const float cos_end = std::cos(glm::radians(opt.angle_fade_end));
     const std::uint8_t code = detail::radius_code(opt.padding);
     const DetailPyramid& pyr = *layer.detail;
-    const float dw = static_cast<float>(pyr.levels[0].width), dh = static_cast<float>(pyr.levels[0].height);
+    const float dw = static_cast<float>(pyr.levels[0].width),
+                dh = static_cast<float>(pyr.levels[0].height);
 
     for (int image : image_order) {
         Image& img = images[static_cast<std::size_t>(image)];
@@ -393,7 +436,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         const int W = size.width, H = size.height;
         Rect limit{0, 0, W, H};
         if (clip) {
-            auto it = std::find_if(clip->begin(), clip->end(), [&](const auto& p) { return p.first == image; });
+            auto it = std::find_if(clip->begin(), clip->end(),
+                                   [&](const auto& p) { return p.first == image; });
             limit = it == clip->end() ? Rect{} : rect_intersection(limit, it->second);
         }
 
@@ -407,39 +451,47 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         }
         faces.resize(candidates.size());
         std::vector<std::uint8_t> keep(candidates.size(), 0);
-        detail::parallel_for(threads, candidates.size(), 1024, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t c = begin; c < end; ++c) {
-                const SelectedFace& f = *candidates[c];
-                FaceSetup& s = faces[c];
-                s.triangle = f.triangle;
-                s.uv = uv_triangle(geo, channel, f.triangle, W, H);
-                if (s.uv.degenerate) continue;
-                s.bounds = rect_intersection(
-                    stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]), wrap_t_of(ch.wrap[f.triangle])), limit);
-                if (s.bounds.empty()) continue;
-                for (int k = 0; k < 3; ++k) {
-                    s.box[k] = f.box[k];
-                    s.normal[k] = rot * geo.normals[static_cast<std::size_t>(f.triangle) * 3 + k];
+        detail::parallel_for(
+            threads, candidates.size(), 1024, [&](std::size_t begin, std::size_t end) {
+                for (std::size_t c = begin; c < end; ++c) {
+                    const SelectedFace& f = *candidates[c];
+                    FaceSetup& s = faces[c];
+                    s.triangle = f.triangle;
+                    s.uv = uv_triangle(geo, channel, f.triangle, W, H);
+                    if (s.uv.degenerate) continue;
+                    s.bounds =
+                        rect_intersection(stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]),
+                                                        wrap_t_of(ch.wrap[f.triangle])),
+                                          limit);
+                    if (s.bounds.empty()) continue;
+                    for (int k = 0; k < 3; ++k) {
+                        s.box[k] = f.box[k];
+                        s.normal[k] =
+                            rot * geo.normals[static_cast<std::size_t>(f.triangle) * 3 + k];
+                    }
+                    const glm::vec3 gn = glm::cross(s.box[1] - s.box[0], s.box[2] - s.box[0]);
+                    const float gl = glm::length(gn);
+                    s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
+                    const glm::vec3 dldx =
+                        s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
+                    const glm::vec3 dldy =
+                        s.uv.b[0] * s.box[0] + s.uv.b[1] * s.box[1] + s.uv.b[2] * s.box[2];
+                    s.origin = s.uv.c[0] * s.box[0] + s.uv.c[1] * s.box[1] + s.uv.c[2] * s.box[2];
+                    s.dx = dldx;
+                    s.dy = dldy;
+                    const glm::vec2 to_px(dw / frame.size.x, -dh / frame.size.y);
+                    s.detail_origin = glm::vec2(s.origin) * to_px + glm::vec2(0.5f * dw, 0.5f * dh);
+                    s.detail_dx = glm::vec2(dldx) * to_px;
+                    s.detail_dy = glm::vec2(dldy) * to_px;
+                    s.inside_box = frame.contains(s.box[0]) && frame.contains(s.box[1]) &&
+                                   frame.contains(s.box[2]);
+                    s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
+                    s.depth_test =
+                        opt.occlusion && !depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
+                    s.footprint = detail::make_footprint(s.detail_dx, s.detail_dy, pyr);
+                    keep[c] = 1;
                 }
-                const glm::vec3 gn = glm::cross(s.box[1] - s.box[0], s.box[2] - s.box[0]);
-                const float gl = glm::length(gn);
-                s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
-                const glm::vec3 dldx = s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
-                const glm::vec3 dldy = s.uv.b[0] * s.box[0] + s.uv.b[1] * s.box[1] + s.uv.b[2] * s.box[2];
-                s.origin = s.uv.c[0] * s.box[0] + s.uv.c[1] * s.box[1] + s.uv.c[2] * s.box[2];
-                s.dx = dldx;
-                s.dy = dldy;
-                const glm::vec2 to_px(dw / frame.size.x, -dh / frame.size.y);
-                s.detail_origin = glm::vec2(s.origin) * to_px + glm::vec2(0.5f * dw, 0.5f * dh);
-                s.detail_dx = glm::vec2(dldx) * to_px;
-                s.detail_dy = glm::vec2(dldy) * to_px;
-                s.inside_box = frame.contains(s.box[0]) && frame.contains(s.box[1]) && frame.contains(s.box[2]);
-                s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
-                s.depth_test = opt.occlusion && !depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
-                s.footprint = detail::make_footprint(s.detail_dx, s.detail_dy, pyr);
-                keep[c] = 1;
-            }
-        });
+            });
         // Drop the degenerate and clipped-away faces, keeping selection order.
         std::size_t kept = 0;
         Rect touched;
@@ -464,8 +516,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         // inside a stamped face reads (within one texel of it), so island borders show no crack.
         const bool srgb = is_colour_channel(opt.target) && img.encoding == Encoding::SRGB;
         const int bands = std::max(1, std::min(threads, (touched.y1 - touched.y0) / 64));
-        std::vector<std::vector<std::uint32_t>> written(static_cast<std::size_t>(bands),
-                                                        std::vector<std::uint32_t>(faces.size(), 0));
+        std::vector<std::vector<std::uint32_t>> written(
+            static_cast<std::size_t>(bands), std::vector<std::uint32_t>(faces.size(), 0));
         const bool fades = opt.angle_fade_start < opt.angle_fade_end || opt.depth_fade > 0.0f;
         auto run_band_typed = [&](int band, auto type_tag) {
             constexpr PixelType kType = decltype(type_tag)::value;
@@ -480,9 +532,9 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             std::uint8_t* changed = st.changed.data();
             // One texel: p is its box-space point, dp its detail pixel, (x, y) its unwrapped
             // texel_xy centre, w its barycentrics (only read for the angle fade).
-            const auto shade = [&](const FaceSetup& s, bool bilinear_only, std::size_t idx, const glm::vec3& p,
-                                   const glm::vec2& dp, float x, float y, bool border, float w0, float w1,
-                                   float w2) -> bool {
+            const auto shade = [&](const FaceSetup& s, bool bilinear_only, std::size_t idx,
+                                   const glm::vec3& p, const glm::vec2& dp, float x, float y,
+                                   bool border, float w0, float w1, float w2) -> bool {
                 if (!s.inside_box && !frame.contains(p)) return false;
                 float cover = opt.opacity;
                 if (fades) {
@@ -490,7 +542,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                         if (!border) detail::barycentrics_at(s.uv, x, y, &w0, &w1, &w2);
                         const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
                         const float nl = glm::length(n);
-                        cover *= angle_fade(opt, cos_start, cos_end, nl > 0.0f ? n.z / nl : s.geometric.z);
+                        cover *= angle_fade(opt, cos_start, cos_end,
+                                            nl > 0.0f ? n.z / nl : s.geometric.z);
                     }
                     if (opt.depth_fade > 0.0f) {
                         const float from_back = (p.z + frame.half.z) / frame.size.z;
@@ -499,10 +552,12 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     if (!(cover > 0.0f)) return false;
                 }
                 if (s.depth_test && !depth.visible(p, s.bias)) return false;
-                const glm::vec4 sample = bilinear_only ? detail::bilinear_sample(pyr.levels[0], dp.x, dp.y)
-                                                       : detail::sample_detail(pyr, s.footprint, dp.x, dp.y);
-                if (!detail::composite_texel<kType>(texels + idx * static_cast<std::size_t>(channels), channels, srgb,
-                                                    opt.blend, sample, cover)) {
+                const glm::vec4 sample = bilinear_only
+                                             ? detail::bilinear_sample(pyr.levels[0], dp.x, dp.y)
+                                             : detail::sample_detail(pyr, s.footprint, dp.x, dp.y);
+                if (!detail::composite_texel<kType>(
+                        texels + idx * static_cast<std::size_t>(channels), channels, srgb,
+                        opt.blend, sample, cover)) {
                     return false;
                 }
                 scratch[idx] = border ? kBorder : kWritten;
@@ -520,14 +575,20 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 const bool bilinear_only = s.footprint.bilinear_only();
                 std::uint32_t count = 0;
                 detail::for_each_centre_span(
-                    s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, [&](int jj, int ii, int n, float x, float y) {
-                        std::size_t idx = static_cast<std::size_t>(jj) * W + static_cast<std::size_t>(ii);
+                    s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r,
+                    [&](int jj, int ii, int n, float x, float y) {
+                        std::size_t idx =
+                            static_cast<std::size_t>(jj) * W + static_cast<std::size_t>(ii);
                         glm::vec3 p = s.origin + x * s.dx + y * s.dy;
                         glm::vec2 dp = s.detail_origin + x * s.detail_dx + y * s.detail_dy;
-                        for (int k = 0; k < n; ++k, ++idx, x += 1.0f, p += s.dx, dp += s.detail_dx) {
+                        for (int k = 0; k < n;
+                             ++k, ++idx, x += 1.0f, p += s.dx, dp += s.detail_dx) {
                             if (is_written(scratch[idx])) continue;
                             scratch[idx] = kDecided;
-                            count += shade(s, bilinear_only, idx, p, dp, x, y, false, 0.0f, 0.0f, 0.0f) ? 1 : 0;
+                            count +=
+                                shade(s, bilinear_only, idx, p, dp, x, y, false, 0.0f, 0.0f, 0.0f)
+                                    ? 1
+                                    : 0;
                         }
                     });
                 counts[fi] += count;
@@ -547,21 +608,30 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
                     [&](int i, int j, float x, float y, float w0, float w1, float w2, bool inside) {
                         if (inside) return;
-                        const std::size_t idx = static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i);
+                        const std::size_t idx =
+                            static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i);
                         if (scratch[idx] != 0) return;
                         detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
                         const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
-                        const glm::vec2 dp((p.x / frame.size.x + 0.5f) * dw, (0.5f - p.y / frame.size.y) * dh);
-                        count += shade(s, bilinear_only, idx, p, dp, x, y, true, w0, w1, w2) ? 1 : 0;
+                        const glm::vec2 dp((p.x / frame.size.x + 0.5f) * dw,
+                                           (0.5f - p.y / frame.size.y) * dh);
+                        count +=
+                            shade(s, bilinear_only, idx, p, dp, x, y, true, w0, w1, w2) ? 1 : 0;
                     });
                 counts[fi] += count;
             }
         };
         auto run_band = [&](int band) {
             switch (img.type) {
-                case PixelType::U8: run_band_typed(band, std::integral_constant<PixelType, PixelType::U8>{}); break;
-                case PixelType::U16: run_band_typed(band, std::integral_constant<PixelType, PixelType::U16>{}); break;
-                case PixelType::F32: run_band_typed(band, std::integral_constant<PixelType, PixelType::F32>{}); break;
+                case PixelType::U8:
+                    run_band_typed(band, std::integral_constant<PixelType, PixelType::U8>{});
+                    break;
+                case PixelType::U16:
+                    run_band_typed(band, std::integral_constant<PixelType, PixelType::U16>{});
+                    break;
+                case PixelType::F32:
+                    run_band_typed(band, std::integral_constant<PixelType, PixelType::F32>{});
+                    break;
             }
         };
         if (bands == 1) {
@@ -601,8 +671,8 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 if (wrote[fi]) stamped.push_back(faces[fi].triangle);
             }
             const std::vector<std::uint32_t> near = triangles_near(image, channel, changed);
-            detail::report_shared_texels(geo, channel, image, image_label(image), st.scratch, changed, stamped, near,
-                                         &report.warnings);
+            detail::report_shared_texels(geo, channel, image, image_label(image), st.scratch,
+                                         changed, stamped, near, &report.warnings);
             detail::report_texel_density(results, image_label(image), image, &report.warnings);
         }
         report.texels_written += ir.texels_written;
@@ -611,8 +681,11 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     if (report.texels_written == 0 && report.faces_selected > 0) {
         Warning w;
         w.kind = WarningKind::NothingStamped;
-        w.message = std::to_string(report.faces_selected) + " faces are inside the box but none was stamped" +
-                    (report.faces_facing == 0 && opt.facing ? ": they all face away from the projector" : "");
+        w.message =
+            std::to_string(report.faces_selected) +
+            " faces are inside the box but none was stamped" +
+            (report.faces_facing == 0 && opt.facing ? ": they all face away from the projector"
+                                                    : "");
         report.warnings.push_back(std::move(w));
     }
     return report;
@@ -623,7 +696,8 @@ std::size_t Stitcher::Impl::pad(Image& image, int index, const Rect& region) {
     if (st.max_code <= 1) return 0;  // nothing changed, or only with padding 0
     // No gutter within reach of the region: nothing to grow into.
     const int max_radius = st.max_code == 255 ? -1 : st.max_code - 1;
-    const Rect reach = rect_grow(region, max_radius < 0 ? -1 : max_radius, image.width, image.height);
+    const Rect reach =
+        rect_grow(region, max_radius < 0 ? -1 : max_radius, image.width, image.height);
     bool gutter = false;
     for (int ty = reach.y0 / kGutterTile; ty <= (reach.y1 - 1) / kGutterTile && !gutter; ++ty) {
         for (int tx = reach.x0 / kGutterTile; tx <= (reach.x1 - 1) / kGutterTile; ++tx) {
@@ -646,15 +720,25 @@ Stitcher::Stitcher(const Scene& scene) : impl_(std::make_unique<Impl>()) {
 
 Stitcher::~Stitcher() = default;
 
-void Stitcher::set_threads(int threads) { impl_->threads = std::clamp(threads, 1, 8); }
+void Stitcher::set_threads(int threads) {
+    impl_->threads = std::clamp(threads, 1, 8);
+}
 
-std::size_t Stitcher::triangle_count() const { return impl_->geo.triangle_count; }
+std::size_t Stitcher::triangle_count() const {
+    return impl_->geo.triangle_count;
+}
 
-FaceRef Stitcher::face(std::size_t triangle) const { return impl_->geo.faces[triangle]; }
+FaceRef Stitcher::face(std::size_t triangle) const {
+    return impl_->geo.faces[triangle];
+}
 
-const std::vector<std::uint8_t>& Stitcher::coverage(int image) { return impl_->coverage(image); }
+const std::vector<std::uint8_t>& Stitcher::coverage(int image) {
+    return impl_->coverage(image);
+}
 
-std::vector<std::pair<int, Rect>> Stitcher::plan(const StitchLayer& layer) { return impl_->plan(layer); }
+std::vector<std::pair<int, Rect>> Stitcher::plan(const StitchLayer& layer) {
+    return impl_->plan(layer);
+}
 
 StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<StitchLayer>& layers) {
     StackReport out;
@@ -666,7 +750,8 @@ StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<Stitch
         const Rect& e = s.changed_extent;
         const int W = impl_->geo.image_sizes[i].width;
         for (int y = e.y0; y < e.y1; ++y) {
-            std::memset(s.changed.data() + static_cast<std::size_t>(y) * W + e.x0, 0, static_cast<std::size_t>(e.x1 - e.x0));
+            std::memset(s.changed.data() + static_cast<std::size_t>(y) * W + e.x0, 0,
+                        static_cast<std::size_t>(e.x1 - e.x0));
         }
         s.changed_extent = {};
         s.max_code = 0;
@@ -677,7 +762,8 @@ StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<Stitch
             if (ir.texels_written == 0) continue;
             const ImageSize size = impl_->geo.image_sizes[static_cast<std::size_t>(ir.image)];
             Rect& region = pad_region[static_cast<std::size_t>(ir.image)];
-            region = rect_union(region, rect_grow(ir.changed, layer.options.padding, size.width, size.height));
+            region = rect_union(
+                region, rect_grow(ir.changed, layer.options.padding, size.width, size.height));
         }
         out.stitches.push_back(std::move(r));
     }

@@ -10,8 +10,8 @@
 #include "face_selection.h"
 #include "geometry.h"
 #include "occlusion.h"
-#include "uv_raster.h"
 #include "texstitch/stitch.h"
+#include "uv_raster.h"
 
 namespace texstitch {
 
@@ -50,9 +50,10 @@ struct Stitcher::Impl {
         bool coverage_built = false;
         std::vector<std::uint8_t> coverage;  // 0 gutter, 1 partly covered, 2 centre covered
         std::vector<std::uint8_t> changed;   // seam_padding radius codes, 0 = unchanged
-        std::vector<std::uint8_t> scratch;   // per stitch: 1 written, 3 decided unchanged (stitch.cpp)
-        Rect changed_extent;                 // where `changed` may be non-zero
-        std::uint8_t max_code = 0;           // largest radius code in `changed`
+        std::vector<std::uint8_t>
+            scratch;                // per stitch: 1 written, 3 decided unchanged (stitch.cpp)
+        Rect changed_extent;        // where `changed` may be non-zero
+        std::uint8_t max_code = 0;  // largest radius code in `changed`
         std::vector<std::uint8_t> gutter_tiles;  // per kGutterTile^2 tile: holds a gutter texel
         int tiles_x = 0;
         // Per channel, built on first use: the triangles whose texel bounds meet each
@@ -82,7 +83,8 @@ struct Stitcher::Impl {
     std::vector<detail::SelectedFace> selection;
     Box selection_box;
     bool selection_valid = false;
-    const std::vector<detail::SelectedFace>& faces_in_box(const Box& box, const detail::BoxFrame& frame);
+    const std::vector<detail::SelectedFace>& faces_in_box(const Box& box,
+                                                          const detail::BoxFrame& frame);
 
     // Ascending indices of the triangles sampling `image` in `channel` whose texel bounds may
     // meet `rect` (from the image's bins).
@@ -90,8 +92,8 @@ struct Stitcher::Impl {
     // Flags the faces with a UV edge not interior to the stamped set (see stitch.cpp).
     void mark_open_edges(int image, int channel, std::vector<detail::FaceSetup>& faces);
     std::vector<std::uint32_t> stamped_in;  // per triangle: the stitch query that stamps it
-    std::vector<std::uint32_t> seen;  // per triangle: the query that last listed it
-    std::uint32_t query = 0;  // marks in seen and stamped_in equal to it are current
+    std::vector<std::uint32_t> seen;        // per triangle: the query that last listed it
+    std::uint32_t query = 0;                // marks in seen and stamped_in equal to it are current
     void next_query();
 
     const std::vector<std::uint8_t>& coverage(int image);

@@ -9,15 +9,19 @@ namespace texstitch {
 
 int bytes_per_channel(PixelType type) {
     switch (type) {
-        case PixelType::U8: return 1;
-        case PixelType::U16: return 2;
-        case PixelType::F32: return 4;
+        case PixelType::U8:
+            return 1;
+        case PixelType::U16:
+            return 2;
+        case PixelType::F32:
+            return 4;
     }
     return 1;
 }
 
 std::size_t pixel_bytes(const Image& image) {
-    return static_cast<std::size_t>(image.channels) * static_cast<std::size_t>(bytes_per_channel(image.type));
+    return static_cast<std::size_t>(image.channels) *
+           static_cast<std::size_t>(bytes_per_channel(image.type));
 }
 
 std::string validate_image(const Image& image) {
@@ -25,8 +29,8 @@ std::string validate_image(const Image& image) {
     if (image.channels < 1 || image.channels > 4) {
         return "image has " + std::to_string(image.channels) + " channels (1 to 4 are supported)";
     }
-    const std::size_t expected =
-        static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * pixel_bytes(image);
+    const std::size_t expected = static_cast<std::size_t>(image.width) *
+                                 static_cast<std::size_t>(image.height) * pixel_bytes(image);
     if (image.pixels.size() != expected) return "image pixel buffer does not match its size";
     return {};
 }
@@ -37,7 +41,9 @@ constexpr const char* kChannelNames[kChannelCount] = {"baseColor", "normal", "me
 constexpr const char* kBlendNames[] = {"over", "multiply", "screen", "overlay", "add"};
 }  // namespace
 
-const char* channel_name(Channel channel) { return kChannelNames[static_cast<int>(channel)]; }
+const char* channel_name(Channel channel) {
+    return kChannelNames[static_cast<int>(channel)];
+}
 
 bool parse_channel(const std::string& name, Channel* out) {
     for (int i = 0; i < kChannelCount; ++i) {
@@ -53,7 +59,9 @@ bool is_colour_channel(Channel channel) {
     return channel == Channel::BaseColor || channel == Channel::Emissive;
 }
 
-const char* blend_mode_name(BlendMode mode) { return kBlendNames[static_cast<int>(mode)]; }
+const char* blend_mode_name(BlendMode mode) {
+    return kBlendNames[static_cast<int>(mode)];
+}
 
 bool parse_blend_mode(const std::string& name, BlendMode* out) {
     for (int i = 0; i < 5; ++i) {
@@ -67,10 +75,14 @@ bool parse_blend_mode(const std::string& name, BlendMode* out) {
 
 const char* warning_kind_name(WarningKind kind) {
     switch (kind) {
-        case WarningKind::NothingHit: return "nothing-hit";
-        case WarningKind::SharedTexels: return "shared-texels";
-        case WarningKind::LowTexelDensity: return "low-texel-density";
-        case WarningKind::NothingStamped: return "nothing-stamped";
+        case WarningKind::NothingHit:
+            return "nothing-hit";
+        case WarningKind::SharedTexels:
+            return "shared-texels";
+        case WarningKind::LowTexelDensity:
+            return "low-texel-density";
+        case WarningKind::NothingStamped:
+            return "nothing-stamped";
     }
     return "unknown";
 }
@@ -95,18 +107,20 @@ Rect rect_grow(const Rect& r, int by, int width, int height) {
 }
 
 std::string validate_layer(const Box& box, const StitchOptions& o) {
-    const float values[] = {box.center.x, box.center.y, box.center.z, box.rotation.x,
+    const float values[] = {box.center.x,   box.center.y,   box.center.z,   box.rotation.x,
                             box.rotation.y, box.rotation.z, box.rotation.w, box.size.x,
-                            box.size.y, box.size.z};
-    const char* names[] = {"center", "center", "center", "rotation", "rotation",
-                           "rotation", "rotation", "size", "size", "size"};
+                            box.size.y,     box.size.z};
+    const char* names[] = {"center",   "center",   "center", "rotation", "rotation",
+                           "rotation", "rotation", "size",   "size",     "size"};
     for (int i = 0; i < 10; ++i) {
-        if (!std::isfinite(values[i])) return std::string("'") + names[i] + "' is not a finite number";
+        if (!std::isfinite(values[i]))
+            return std::string("'") + names[i] + "' is not a finite number";
     }
     if (!(box.size.x > 0.0f && box.size.y > 0.0f && box.size.z > 0.0f)) {
         return "'size' must be positive along all three axes";
     }
-    const float len = glm::length(glm::vec4(box.rotation.x, box.rotation.y, box.rotation.z, box.rotation.w));
+    const float len =
+        glm::length(glm::vec4(box.rotation.x, box.rotation.y, box.rotation.z, box.rotation.w));
     if (std::fabs(len - 1.0f) > 1e-3f) return "'rotation' is not a unit quaternion";
     if (!(o.opacity >= 0.0f && o.opacity <= 1.0f)) return "'opacity' must lie in [0, 1]";
     if (!(o.angle_fade_start >= 0.0f && o.angle_fade_start <= 180.0f) ||

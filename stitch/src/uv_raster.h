@@ -21,7 +21,8 @@ inline int wrap_index(int i, int n, Wrap wrap) {
             const int m = i % n;
             return m < 0 ? m + n : m;
         }
-        case Wrap::ClampToEdge: return (i < 0 || i >= n) ? -1 : i;
+        case Wrap::ClampToEdge:
+            return (i < 0 || i >= n) ? -1 : i;
         case Wrap::MirroredRepeat: {
             const int period = 2 * n;
             int m = i % period;
@@ -67,14 +68,16 @@ inline UvTriangle make_uv_triangle(const glm::vec2& p0, const glm::vec2& p1, con
 }
 
 // Barycentrics at texel_xy point (x, y), extrapolated outside the triangle.
-inline void barycentrics_at(const UvTriangle& t, float x, float y, float* w0, float* w1, float* w2) {
+inline void barycentrics_at(const UvTriangle& t, float x, float y, float* w0, float* w1,
+                            float* w2) {
     *w0 = t.a[0] * x + t.b[0] * y + t.c[0];
     *w1 = t.a[1] * x + t.b[1] * y + t.c[1];
     *w2 = t.a[2] * x + t.b[2] * y + t.c[2];
 }
 
 // Barycentrics of the point of the triangle nearest to texel_xy point (x, y).
-inline void nearest_barycentrics(const UvTriangle& t, float x, float y, float* w0, float* w1, float* w2) {
+inline void nearest_barycentrics(const UvTriangle& t, float x, float y, float* w0, float* w1,
+                                 float* w2) {
     const glm::vec2 p(x, y);
     float best = 3.4e38f;
     float bw[3] = {1.0f, 0.0f, 0.0f};
@@ -82,7 +85,8 @@ inline void nearest_barycentrics(const UvTriangle& t, float x, float y, float* w
         const int a = (k + 1) % 3, b = (k + 2) % 3;  // edge a-b, opposite corner k
         const glm::vec2 e = t.xy[b] - t.xy[a];
         const float len2 = glm::dot(e, e);
-        const float u = len2 > 0.0f ? std::clamp(glm::dot(p - t.xy[a], e) / len2, 0.0f, 1.0f) : 0.0f;
+        const float u =
+            len2 > 0.0f ? std::clamp(glm::dot(p - t.xy[a], e) / len2, 0.0f, 1.0f) : 0.0f;
         const glm::vec2 q = t.xy[a] + u * e;
         const float d = glm::dot(p - q, p - q);
         if (d < best) {
@@ -111,10 +115,13 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
     float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x});
     float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y});
     float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y});
-    if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height)) return;
+    if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height))
+        return;
     const float grow = reach > 0.5f ? reach - 0.5f : 0.0f;
-    const int i0 = static_cast<int>(std::floor(lo_x - grow)), i1 = static_cast<int>(std::ceil(hi_x + grow));
-    const int j0 = static_cast<int>(std::floor(lo_y - grow)), j1 = static_cast<int>(std::ceil(hi_y + grow));
+    const int i0 = static_cast<int>(std::floor(lo_x - grow)),
+              i1 = static_cast<int>(std::ceil(hi_x + grow));
+    const int j0 = static_cast<int>(std::floor(lo_y - grow)),
+              j1 = static_cast<int>(std::ceil(hi_y + grow));
     const float scale = 2.0f * reach;  // slack is the offset for a half-texel square
     const float s0 = scale * t.slack[0], s1 = scale * t.slack[1], s2 = scale * t.slack[2];
     for (int j = j0; j < j1; ++j) {
@@ -128,9 +135,12 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
         bool empty = false;
         for (int k = 0; k < 3; ++k) {
             const float bound = -sl[k] - r[k];
-            if (t.a[k] > 0.0f) x_lo = std::max(x_lo, bound / t.a[k]);
-            else if (t.a[k] < 0.0f) x_hi = std::min(x_hi, bound / t.a[k]);
-            else if (0.0f < bound) empty = true;
+            if (t.a[k] > 0.0f)
+                x_lo = std::max(x_lo, bound / t.a[k]);
+            else if (t.a[k] < 0.0f)
+                x_hi = std::min(x_hi, bound / t.a[k]);
+            else if (0.0f < bound)
+                empty = true;
         }
         if (empty || !(x_lo <= x_hi)) continue;
         // One texel of margin each side against rounding; the exact test below decides.
@@ -141,9 +151,12 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
         for (int i = first; i <= last; ++i) {
             if (i != first) {
                 // Stepping the stored column without a division per texel.
-                if (wrap_s == Wrap::Repeat) ii = ii + 1 == width ? 0 : ii + 1;
-                else if (wrap_s == Wrap::ClampToEdge) ii = i < width ? i : -1;
-                else ii = wrap_index(i, width, wrap_s);
+                if (wrap_s == Wrap::Repeat)
+                    ii = ii + 1 == width ? 0 : ii + 1;
+                else if (wrap_s == Wrap::ClampToEdge)
+                    ii = i < width ? i : -1;
+                else
+                    ii = wrap_index(i, width, wrap_s);
             }
             const float x = float(i) + 0.5f;
             const float w0 = t.a[0] * x + r[0];
@@ -162,14 +175,15 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
 // (ii + n - 1, jj), the first at unwrapped centre (x, y), inside `clip`. Along a run the texel
 // centre steps by one in x, so callers can advance affine quantities by additions.
 template <class F>
-void for_each_centre_span(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap wrap_t, const Rect& clip,
-                          F&& f, int max_tiles = 8) {
+void for_each_centre_span(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap wrap_t,
+                          const Rect& clip, F&& f, int max_tiles = 8) {
     if (t.degenerate) return;
     const float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x});
     const float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x});
     const float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y});
     const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y});
-    if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height)) return;
+    if (!(hi_x - lo_x <= float(max_tiles) * width) || !(hi_y - lo_y <= float(max_tiles) * height))
+        return;
     const int i0 = static_cast<int>(std::floor(lo_x)), i1 = static_cast<int>(std::ceil(hi_x));
     const int j0 = static_cast<int>(std::floor(lo_y)), j1 = static_cast<int>(std::ceil(hi_y));
     for (int j = j0; j < j1; ++j) {
@@ -179,15 +193,19 @@ void for_each_centre_span(const UvTriangle& t, int width, int height, Wrap wrap_
         const float r[3] = {t.b[0] * y + t.c[0], t.b[1] * y + t.c[1], t.b[2] * y + t.c[2]};
         const auto inside = [&](int i) {
             const float x = float(i) + 0.5f;
-            return t.a[0] * x + r[0] >= 0.0f && t.a[1] * x + r[1] >= 0.0f && t.a[2] * x + r[2] >= 0.0f;
+            return t.a[0] * x + r[0] >= 0.0f && t.a[1] * x + r[1] >= 0.0f &&
+                   t.a[2] * x + r[2] >= 0.0f;
         };
         float x_lo = float(i0) + 0.5f, x_hi = float(i1) - 0.5f;
         bool empty = false;
         for (int e = 0; e < 3; ++e) {
             const float bound = -r[e];
-            if (t.a[e] > 0.0f) x_lo = std::max(x_lo, bound / t.a[e]);
-            else if (t.a[e] < 0.0f) x_hi = std::min(x_hi, bound / t.a[e]);
-            else if (0.0f < bound) empty = true;
+            if (t.a[e] > 0.0f)
+                x_lo = std::max(x_lo, bound / t.a[e]);
+            else if (t.a[e] < 0.0f)
+                x_hi = std::min(x_hi, bound / t.a[e]);
+            else if (0.0f < bound)
+                empty = true;
         }
         if (empty || !(x_lo <= x_hi + 1.0f)) continue;
         int first = std::max(i0, static_cast<int>(std::ceil(x_lo - 0.5f)));

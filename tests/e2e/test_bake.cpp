@@ -27,8 +27,8 @@ struct Baked {
     std::string error;
 };
 
-Baked bake_one(const test::TempDir& out, const std::string& model, const std::string& detail, const Box& box,
-               StitchOptions options = {}) {
+Baked bake_one(const test::TempDir& out, const std::string& model, const std::string& detail,
+               const Box& box, StitchOptions options = {}) {
     io::Project project;
     project.directory = "/";
     project.model = test::asset(model);
@@ -50,8 +50,10 @@ Baked bake_one(const test::TempDir& out, const std::string& model, const std::st
     for (std::size_t i = 0; i < m.images.size(); ++i) {
         if (!m.images[i].used) continue;
         io::ImageFileInfo info;
-        const std::string e = m.images[i].path.empty() ? io::read_image(m.images[i].embedded, m.images[i].name, &b.sources[i], &info)
-                                                       : io::read_image(m.images[i].path, &b.sources[i], &info);
+        const std::string e =
+            m.images[i].path.empty()
+                ? io::read_image(m.images[i].embedded, m.images[i].name, &b.sources[i], &info)
+                : io::read_image(m.images[i].path, &b.sources[i], &info);
         EXPECT_EQ(e, "");
         b.baked[i] = b.sources[i];
         const std::string out_path = out.file(m.images[i].name);
@@ -73,12 +75,16 @@ std::vector<bool> visible_mask(const test::Render& r, const Box& box, float min_
     for (int y = 1; y + 1 < H; ++y) {
         for (int x = 1; x + 1 < W; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * W + x;
-            if (r.triangle[i] < 0 || r.facing[i] < min_facing || std::fabs(r.depth[i]) > half_d * 0.98f) continue;
+            if (r.triangle[i] < 0 || r.facing[i] < min_facing ||
+                std::fabs(r.depth[i]) > half_d * 0.98f)
+                continue;
             bool edge = false;
             for (int dy = -1; dy <= 1 && !edge; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const std::size_t j = static_cast<std::size_t>(y + dy) * W + (x + dx);
-                    if (r.triangle[j] < 0 || std::fabs(r.depth[j] - r.depth[i]) > step * 4.0f || std::fabs(r.depth[j]) > half_d) edge = true;
+                    if (r.triangle[j] < 0 || std::fabs(r.depth[j] - r.depth[i]) > step * 4.0f ||
+                        std::fabs(r.depth[j]) > half_d)
+                        edge = true;
                 }
             mask[i] = !edge;
         }
@@ -97,14 +103,22 @@ Image shrink_detail(const Image& d, int w, int h, std::vector<bool>* opaque) {
             double acc[3] = {0, 0, 0};
             for (int sy = 0; sy < fy; ++sy)
                 for (int sx = 0; sx < fx; ++sx) {
-                    const std::uint8_t* p = d.pixels.data() + (static_cast<std::size_t>(y * fy + sy) * d.width + (x * fx + sx)) * d.channels;
-                    for (int c = 0; c < 3; ++c) acc[c] += static_cast<double>(test::decode_srgb8(p[std::min(c, d.channels - 1)]));
-                    if (d.channels == 4 && p[3] != 255) (*opaque)[static_cast<std::size_t>(y) * w + x] = false;
+                    const std::uint8_t* p =
+                        d.pixels.data() +
+                        (static_cast<std::size_t>(y * fy + sy) * d.width + (x * fx + sx)) *
+                            d.channels;
+                    for (int c = 0; c < 3; ++c)
+                        acc[c] +=
+                            static_cast<double>(test::decode_srgb8(p[std::min(c, d.channels - 1)]));
+                    if (d.channels == 4 && p[3] != 255)
+                        (*opaque)[static_cast<std::size_t>(y) * w + x] = false;
                 }
             for (int c = 0; c < 3; ++c) {
                 const double l = acc[c] / (fx * fy);
-                const double e = l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-                out.pixels[(static_cast<std::size_t>(y) * w + x) * 4 + c] = static_cast<std::uint8_t>(std::lround(e * 255.0));
+                const double e =
+                    l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+                out.pixels[(static_cast<std::size_t>(y) * w + x) * 4 + c] =
+                    static_cast<std::uint8_t>(std::lround(e * 255.0));
             }
         }
     }
@@ -123,11 +137,14 @@ struct PsnrCase {
 TEST(e2e, stamped_rose_reproduces_the_detail_seen_from_the_projector) {
     const PsnrCase cases[] = {
         // Measured 33.9 dB: the bottle's 2048 texture is 2.8x coarser than the rose.
-        {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.08f, 0.08f, 0.06f}), 128, 30.0},
+        {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.08f, 0.08f, 0.06f}),
+         128, 30.0},
         // Measured 31.5 dB on the chest, neck and arms (1024 texture).
-        {"CesiumMan/glTF/CesiumMan.gltf", test::box_at({0, 1.1f, 0.15f}, {0.3f, 0.3f, 0.3f}), 64, 28.0},
+        {"CesiumMan/glTF/CesiumMan.gltf", test::box_at({0, 1.1f, 0.15f}, {0.3f, 0.3f, 0.3f}), 64,
+         28.0},
         // Measured 35.0 dB: the Avocado's skin, 2048 texture, organic curvature.
-        {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.02f, 0.02f, 0.03f}), 128, 30.0},
+        {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.02f, 0.02f, 0.03f}), 128,
+         30.0},
     };
     Image rose;
     io::ImageFileInfo info;
@@ -140,7 +157,8 @@ TEST(e2e, stamped_rose_reproduces_the_detail_seen_from_the_projector) {
         test::OrthoView view;
         view.frame = c.box;
         view.width = view.height = c.resolution;
-        const test::Render r = test::render_ortho(b.result.model.scene, b.baked, Channel::BaseColor, view);
+        const test::Render r =
+            test::render_ortho(b.result.model.scene, b.baked, Channel::BaseColor, view);
         std::vector<bool> opaque;
         const Image expected = shrink_detail(rose, c.resolution, c.resolution, &opaque);
         std::vector<bool> mask = visible_mask(r, c.box, 0.5f);
@@ -166,9 +184,11 @@ TEST(e2e, no_crack_along_seams_on_real_models) {
         Box box;
         int resolution;
     } cases[] = {
-        {"DamagedHelmet/glTF/DamagedHelmet.gltf", test::box_at({0.3f, 0.2f, 0.6f}, {0.7f, 0.7f, 0.6f}), 256},
+        {"DamagedHelmet/glTF/DamagedHelmet.gltf",
+         test::box_at({0.3f, 0.2f, 0.6f}, {0.7f, 0.7f, 0.6f}), 256},
         {"CesiumMan/glTF/CesiumMan.gltf", test::box_at({0, 1.0f, 0.15f}, {0.6f, 0.6f, 0.4f}), 256},
-        {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.12f, 0.28f, 0.06f}), 256},
+        {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.12f, 0.28f, 0.06f}),
+         256},
         {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.05f, 0.07f, 0.03f}), 256},
         {"Duck/Duck.glb", test::box_at({0.1f, 0.9f, 0.5f}, {1.6f, 1.6f, 0.8f}), 256},
     };
@@ -181,9 +201,11 @@ TEST(e2e, no_crack_along_seams_on_real_models) {
         for (std::size_t i = 0; i < m.images.size(); ++i) {
             if (!m.images[i].used) continue;
             io::ImageFileInfo info;
-            ASSERT_EQ(m.images[i].path.empty() ? io::read_image(m.images[i].embedded, m.images[i].name, &images[i], &info)
-                                               : io::read_image(m.images[i].path, &images[i], &info),
-                      "");
+            ASSERT_EQ(
+                m.images[i].path.empty()
+                    ? io::read_image(m.images[i].embedded, m.images[i].name, &images[i], &info)
+                    : io::read_image(m.images[i].path, &images[i], &info),
+                "");
         }
         Stitcher stitcher(m.scene);
         StitchOptions o;
@@ -203,7 +225,9 @@ TEST(e2e, no_crack_along_seams_on_real_models) {
         const int border = c.resolution * 3 / 100;
         for (int y = 0; y < c.resolution; ++y)
             for (int x = 0; x < c.resolution; ++x)
-                if (x < border || y < border || x >= c.resolution - border || y >= c.resolution - border) mask[static_cast<std::size_t>(y) * c.resolution + x] = false;
+                if (x < border || y < border || x >= c.resolution - border ||
+                    y >= c.resolution - border)
+                    mask[static_cast<std::size_t>(y) * c.resolution + x] = false;
         std::size_t n = 0, cracks = 0;
         for (std::size_t i = 0; i < mask.size(); ++i) {
             if (!mask[i]) continue;
@@ -224,9 +248,11 @@ TEST(e2e, no_crack_along_seams_on_real_models) {
             }
             io::ImageFileInfo png;
             png.file_type = "uint8";
-            io::write_image_atomic(std::string(dump) + "/crack_" + io::file_name(c.model) + ".png", marked, png);
+            io::write_image_atomic(std::string(dump) + "/crack_" + io::file_name(c.model) + ".png",
+                                   marked, png);
         }
-        EXPECT_LE(cracks, n / 10000) << c.model << ": " << cracks << " of " << n << " visible pixels show the original";
+        EXPECT_LE(cracks, n / 10000)
+            << c.model << ": " << cracks << " of " << n << " visible pixels show the original";
     }
 }
 
@@ -248,8 +274,10 @@ TEST(e2e, texels_outside_the_stamp_and_its_padding_stay_byte_identical) {
     ASSERT_EQ(src.pixels.size(), dst.pixels.size());
     std::size_t differing = 0;
     const std::size_t px = pixel_bytes(src);
-    for (std::size_t i = 0; i < src.pixels.size(); i += px) differing += std::memcmp(&src.pixels[i], &dst.pixels[i], px) != 0;
-    const std::size_t changed = a.result.report.stitches[0].texels_written + a.result.report.texels_padded;
+    for (std::size_t i = 0; i < src.pixels.size(); i += px)
+        differing += std::memcmp(&src.pixels[i], &dst.pixels[i], px) != 0;
+    const std::size_t changed =
+        a.result.report.stitches[0].texels_written + a.result.report.texels_padded;
     EXPECT_GT(differing, 1000u);
     EXPECT_LE(differing, changed);
 }
@@ -259,8 +287,9 @@ TEST(e2e, mirrored_models_warn_where_the_detail_will_appear_too) {
     // the left; the warning must point there.
     test::TempDir out;
     const glm::quat facing_x = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
-    Baked b = bake_one(out, "DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "details/orientation_F.png",
-                       test::box_at({0.8f, 0.1f, 0.0f}, {0.5f, 0.5f, 0.6f}, facing_x));
+    Baked b =
+        bake_one(out, "DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "details/orientation_F.png",
+                 test::box_at({0.8f, 0.1f, 0.0f}, {0.5f, 0.5f, 0.6f}, facing_x));
     ASSERT_EQ(b.error, "");
     const StitchReport& r = b.result.report.stitches[0];
     ASSERT_GT(r.texels_written, 1000u);
@@ -283,7 +312,8 @@ TEST(e2e, mirrored_models_warn_where_the_detail_will_appear_too) {
     Baked c = bake_one(out2, "CesiumMan/glTF/CesiumMan.gltf", "details/orientation_F.png",
                        test::box_at({0, 1.1f, 0.15f}, {0.3f, 0.3f, 0.3f}));
     ASSERT_EQ(c.error, "");
-    for (const Warning& w : c.result.report.stitches[0].warnings) EXPECT_NE(w.kind, WarningKind::SharedTexels) << w.message;
+    for (const Warning& w : c.result.report.stitches[0].warnings)
+        EXPECT_NE(w.kind, WarningKind::SharedTexels) << w.message;
 
     // BoxTextured: every face samples the whole texture, so a stamp on one face shows on all six.
     test::TempDir out3;
@@ -301,10 +331,12 @@ TEST(e2e, opacity_zero_and_a_missed_box_write_nothing) {
     test::TempDir out;
     StitchOptions zero;
     zero.opacity = 0.0f;
-    Baked b = bake_one(out, "Duck/Duck.glb", "details/orientation_F.png", test::box_at({0.1f, 0.9f, 0.5f}, {0.5f, 0.5f, 0.8f}), zero);
+    Baked b = bake_one(out, "Duck/Duck.glb", "details/orientation_F.png",
+                       test::box_at({0.1f, 0.9f, 0.5f}, {0.5f, 0.5f, 0.8f}), zero);
     ASSERT_EQ(b.error, "");
     EXPECT_TRUE(b.result.outputs.empty());
-    b = bake_one(out, "Duck/Duck.glb", "details/orientation_F.png", test::box_at({10, 10, 10}, {0.5f, 0.5f, 0.8f}));
+    b = bake_one(out, "Duck/Duck.glb", "details/orientation_F.png",
+                 test::box_at({10, 10, 10}, {0.5f, 0.5f, 0.8f}));
     ASSERT_EQ(b.error, "");
     EXPECT_TRUE(b.result.outputs.empty());
     EXPECT_TRUE(out.files().empty());

@@ -23,7 +23,8 @@ struct Result {
 
 Result run(const std::string& args, const test::TempDir& scratch) {
     const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
-    const std::string cmd = std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+    const std::string cmd =
+        std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -42,7 +43,9 @@ int lines(const std::string& s) {
     return n;
 }
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+std::string q(const std::string& s) {
+    return "'" + s + "'";
+}
 
 TEST(cli, help_and_usage_errors) {
     test::TempDir t;
@@ -81,17 +84,20 @@ TEST(cli, bad_inputs_exit_3_with_one_line_naming_the_file) {
     r = run("bake " + q(t.file("v2.json")) + " -o " + q(t.file("out")), t);
     EXPECT_EQ(r.code, 3);
     EXPECT_NE(r.err.find("version 2"), std::string::npos) << r.err;
-    t.write("nomodel.json", std::string(R"({"version": 1, "model": "absent.glb", "stitches": []})"));
+    t.write("nomodel.json",
+            std::string(R"({"version": 1, "model": "absent.glb", "stitches": []})"));
     r = run("bake " + q(t.file("nomodel.json")) + " -o " + q(t.file("out")), t);
     EXPECT_EQ(r.code, 3);
     EXPECT_NE(r.err.find("absent.glb"), std::string::npos) << r.err;
-    r = run("bake --model " + q(test::asset("Duck/Duck.glb")) + " --detail " + q(t.file("nope.png")) +
-                " --center 0,1,0.5 --size 0.5,0.5,0.5 -o " + q(t.file("out")),
+    r = run("bake --model " + q(test::asset("Duck/Duck.glb")) + " --detail " +
+                q(t.file("nope.png")) + " --center 0,1,0.5 --size 0.5,0.5,0.5 -o " +
+                q(t.file("out")),
             t);
     EXPECT_EQ(r.code, 3);
     EXPECT_NE(r.err.find("nope.png"), std::string::npos) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(t.file("out")) && !std::filesystem::is_empty(t.file("out")));
+    EXPECT_FALSE(std::filesystem::exists(t.file("out")) &&
+                 !std::filesystem::is_empty(t.file("out")));
 }
 
 TEST(cli, single_stitch_bake_writes_only_the_changed_texture_with_a_json_summary) {
@@ -99,9 +105,10 @@ TEST(cli, single_stitch_bake_writes_only_the_changed_texture_with_a_json_summary
     const std::string duck = test::asset("Duck/Duck.glb");
     std::vector<std::uint8_t> before;
     ASSERT_EQ(io::read_file(duck, &before), "");
-    Result r = run("bake --model " + q(duck) + " --detail " + q(test::asset("details/orientation_F.png")) +
-                    " --center 0.1,0.9,0.5 --size 0.5,0.5,0.8 --name F --json -o " + q(t.file("out")),
-                t);
+    Result r =
+        run("bake --model " + q(duck) + " --detail " + q(test::asset("details/orientation_F.png")) +
+                " --center 0.1,0.9,0.5 --size 0.5,0.5,0.8 --name F --json -o " + q(t.file("out")),
+            t);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(j["ok"].get<bool>());
@@ -110,7 +117,8 @@ TEST(cli, single_stitch_bake_writes_only_the_changed_texture_with_a_json_summary
     EXPECT_GT(j["stitches"][0]["texelsWritten"].get<int>(), 100);
     // The Duck's halves share texels: the summary says so, and where.
     bool shared = false;
-    for (const auto& w : j["stitches"][0]["warnings"]) shared = shared || w["kind"] == "shared-texels";
+    for (const auto& w : j["stitches"][0]["warnings"])
+        shared = shared || w["kind"] == "shared-texels";
     EXPECT_TRUE(shared);
     ASSERT_EQ(j["outputs"].size(), 1u);
     EXPECT_TRUE(std::filesystem::exists(t.file("out/Duck_image0.png")));
@@ -148,7 +156,8 @@ TEST(cli, project_bake_refuses_the_sources_folder_unless_told) {
     r = run("bake " + q(t.file("shot.json")) + " -o " + q(t.file("baked")), t);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(std::filesystem::exists(t.file("baked/CesiumLogoFlat.png")));
-    EXPECT_NE(r.err.find("warning: stitch 'front'"), std::string::npos) << "the shared-texel warning reaches the artist";
+    EXPECT_NE(r.err.find("warning: stitch 'front'"), std::string::npos)
+        << "the shared-texel warning reaches the artist";
     r = run("bake " + q(t.file("shot.json")) + " --allow-source-dir -o " + q(t.path()), t);
     EXPECT_EQ(r.code, 0) << r.err;
 }

@@ -20,11 +20,14 @@ Image make(int channels, PixelType type) {
     img.channels = channels;
     img.type = type;
     img.encoding = type == PixelType::F32 ? Encoding::Linear : Encoding::SRGB;
-    img.pixels.resize(static_cast<std::size_t>(13 * 7 * channels) * static_cast<std::size_t>(bytes_per_channel(type)));
-    for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<std::uint8_t>(i * 37 + 11);
+    img.pixels.resize(static_cast<std::size_t>(13 * 7 * channels) *
+                      static_cast<std::size_t>(bytes_per_channel(type)));
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        img.pixels[i] = static_cast<std::uint8_t>(i * 37 + 11);
     if (type == PixelType::F32) {
         float* f = reinterpret_cast<float*>(img.pixels.data());
-        for (std::size_t i = 0; i < img.pixels.size() / 4; ++i) f[i] = static_cast<float>(i % 17) / 16.0f;  // exact in half
+        for (std::size_t i = 0; i < img.pixels.size() / 4; ++i)
+            f[i] = static_cast<float>(i % 17) / 16.0f;  // exact in half
     }
     return img;
 }
@@ -38,20 +41,22 @@ struct FormatCase {
 
 TEST(image_io, every_format_keeps_its_depth_channels_and_pixels) {
     const FormatCase cases[] = {
-        {".png", "uint8", PixelType::U8, true},     {".png", "uint16", PixelType::U16, true},
-        {".tga", "uint8", PixelType::U8, true},     {".tif", "uint8", PixelType::U8, true},
-        {".tif", "uint16", PixelType::U16, true},   {".exr", "half", PixelType::F32, true},
-        {".exr", "float", PixelType::F32, true},    {".jpg", "uint8", PixelType::U8, false},
+        {".png", "uint8", PixelType::U8, true},   {".png", "uint16", PixelType::U16, true},
+        {".tga", "uint8", PixelType::U8, true},   {".tif", "uint8", PixelType::U8, true},
+        {".tif", "uint16", PixelType::U16, true}, {".exr", "half", PixelType::F32, true},
+        {".exr", "float", PixelType::F32, true},  {".jpg", "uint8", PixelType::U8, false},
     };
     test::TempDir dir;
     for (const FormatCase& c : cases) {
         for (int channels = 1; channels <= 4; ++channels) {
-            if (std::string(c.ext) == ".jpg" && (channels == 2 || channels == 4)) continue;  // JPEG has no alpha
-            if (std::string(c.ext) == ".tga" && channels == 2) continue;                     // TGA has no grey+alpha
+            if (std::string(c.ext) == ".jpg" && (channels == 2 || channels == 4))
+                continue;                                                 // JPEG has no alpha
+            if (std::string(c.ext) == ".tga" && channels == 2) continue;  // TGA has no grey+alpha
             const Image img = make(channels, c.type);
             io::ImageFileInfo like;
             like.file_type = c.file_type;
-            const std::string path = dir.file("img" + std::to_string(channels) + c.file_type + c.ext);
+            const std::string path =
+                dir.file("img" + std::to_string(channels) + c.file_type + c.ext);
             ASSERT_EQ(io::write_image_atomic(path, img, like), "") << path;
             Image back;
             io::ImageFileInfo info;
@@ -77,7 +82,8 @@ TEST(image_io, reads_the_shared_details_including_palette_png_and_16_bit_grey) {
     ASSERT_EQ(io::read_image(test::asset("details/scar_height.png"), &img, &info), "");
     EXPECT_EQ(img.channels, 1);
     EXPECT_EQ(img.type, PixelType::U16);
-    ASSERT_EQ(io::read_image(test::asset("details/crosshairs_tilesheet_white.png"), &img, &info), "");
+    ASSERT_EQ(io::read_image(test::asset("details/crosshairs_tilesheet_white.png"), &img, &info),
+              "");
     EXPECT_EQ(img.width, 1375);
     EXPECT_EQ(img.encoding, Encoding::SRGB);
 }

@@ -89,7 +89,8 @@ struct TinyGltf {
         static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
         std::string out;
         for (std::size_t i = 0; i < in.size(); i += 3) {
-            const std::uint32_t v = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) | (i + 2 < in.size() ? in[i + 2] : 0);
+            const std::uint32_t v = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) |
+                                    (i + 2 < in.size() ? in[i + 2] : 0);
             out += t[(v >> 18) & 63];
             out += t[(v >> 12) & 63];
             out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
@@ -110,17 +111,32 @@ struct TinyGltf {
             {"scene", 0},
             {"scenes", {{{"nodes", {0}}}}},
             {"nodes", {{{"mesh", 0}}}},
-            {"meshes", {{{"name", "quad"}, {"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
-            {"materials", {{{"name", "mat"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
+            {"meshes",
+             {{{"name", "quad"},
+               {"primitives",
+                {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}},
+                  {"indices", 2},
+                  {"material", 0}}}}}}},
+            {"materials",
+             {{{"name", "mat"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
             {"textures", {{{"source", 0}}}},
             {"images", {{{"uri", "data:image/png;base64," + base64(png)}}}},
-            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
-            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
-                             {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 32}},
-                             {{"buffer", 0}, {"byteOffset", 80}, {"byteLength", 12}}}},
-            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-0.5, -0.5, 0}}, {"max", {0.5, 0.5, 0}}},
-                           {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
-                           {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+            {"buffers",
+             {{{"byteLength", bin.size()},
+               {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+            {"bufferViews",
+             {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+              {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 32}},
+              {{"buffer", 0}, {"byteOffset", 80}, {"byteLength", 12}}}},
+            {"accessors",
+             {{{"bufferView", 0},
+               {"componentType", 5126},
+               {"count", 4},
+               {"type", "VEC3"},
+               {"min", {-0.5, -0.5, 0}},
+               {"max", {0.5, 0.5, 0}}},
+              {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+              {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
         };
     }
     std::string write(const test::TempDir& dir, const std::string& name = "tiny.gltf") const {
@@ -141,15 +157,18 @@ TEST(model, hand_written_gltf_with_embedded_buffers_loads) {
 }
 
 TEST(model, khr_texture_transform_follows_the_specs_example) {
-    // "This example utilizes only the lower left quadrant of the source image, rotated clockwise 90."
+    // "This example utilizes only the lower left quadrant of the source image, rotated
+    // clockwise 90."
     test::TempDir dir;
     TinyGltf g;
     g.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
-        {"KHR_texture_transform", {{"offset", {0, 1}}, {"rotation", 1.57079632679}, {"scale", {0.5, 0.5}}}}};
+        {"KHR_texture_transform",
+         {{"offset", {0, 1}}, {"rotation", 1.57079632679}, {"scale", {0.5, 0.5}}}}};
     io::Model m;
     ASSERT_EQ(io::load_model(g.write(dir), &m), "");
     const glm::mat3& t = m.scene.materials[0].channels[0].uv_transform;
-    for (glm::vec2 uv : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1), glm::vec2(0.3f, 0.7f)}) {
+    for (glm::vec2 uv : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1),
+                         glm::vec2(0.3f, 0.7f)}) {
         const glm::vec3 r = t * glm::vec3(uv, 1.0f);
         EXPECT_GE(r.x, -1e-5f);
         EXPECT_LE(r.x, 0.5f + 1e-5f);
@@ -165,17 +184,45 @@ TEST(model, every_malformed_gltf_gets_a_one_line_error_naming_the_file) {
         const char* needle;
     };
     const Case cases[] = {
-        {"accessor past the end", [](json& d) { d["accessors"][0]["count"] = 400; }, "past the end"},
-        {"index out of range", [](json& d) { d["accessors"][0]["count"] = 2; d["accessors"][1]["count"] = 2; }, "out of range"},
-        {"missing buffer view", [](json& d) { d["accessors"][1]["bufferView"] = 9; }, "does not exist"},
-        {"node cycle", [](json& d) { d["nodes"] = {{{"mesh", 0}, {"children", {1}}}, {{"children", {0}}}}; }, "node"},
-        {"draco", [](json& d) { d["extensionsRequired"] = {"KHR_draco_mesh_compression"}; d["extensionsUsed"] = {"KHR_draco_mesh_compression"}; }, "Draco"},
-        {"basisu", [](json& d) { d["extensionsRequired"] = {"KHR_texture_basisu"}; d["extensionsUsed"] = {"KHR_texture_basisu"}; }, "KTX2"},
+        {"accessor past the end", [](json& d) { d["accessors"][0]["count"] = 400; },
+         "past the end"},
+        {"index out of range",
+         [](json& d) {
+             d["accessors"][0]["count"] = 2;
+             d["accessors"][1]["count"] = 2;
+         },
+         "out of range"},
+        {"missing buffer view", [](json& d) { d["accessors"][1]["bufferView"] = 9; },
+         "does not exist"},
+        {"node cycle",
+         [](json& d) {
+             d["nodes"] = {{{"mesh", 0}, {"children", {1}}}, {{"children", {0}}}};
+         },
+         "node"},
+        {"draco",
+         [](json& d) {
+             d["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+             d["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+         },
+         "Draco"},
+        {"basisu",
+         [](json& d) {
+             d["extensionsRequired"] = {"KHR_texture_basisu"};
+             d["extensionsUsed"] = {"KHR_texture_basisu"};
+         },
+         "KTX2"},
         {"points", [](json& d) { d["meshes"][0]["primitives"][0]["mode"] = 0; }, "points or lines"},
-        {"no uvs", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0"); }, "TEXCOORD_0"},
+        {"no uvs",
+         [](json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0"); },
+         "TEXCOORD_0"},
         {"missing image", [](json& d) { d["images"][0]["uri"] = "nowhere.png"; }, "nowhere.png"},
-        {"corrupt image", [](json& d) { d["images"][0]["uri"] = "data:image/png;base64,AAAAAAAA"; }, "texture"},
-        {"bad texture", [](json& d) { d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 7; }, "texture 7"},
+        {"corrupt image", [](json& d) { d["images"][0]["uri"] = "data:image/png;base64,AAAAAAAA"; },
+         "texture"},
+        {"bad texture",
+         [](json& d) {
+             d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 7;
+         },
+         "texture 7"},
         {"absurd count", [](json& d) { d["accessors"][0]["count"] = 4000000000u; }, "accessor"},
         {"not json", [](json& d) { d = "nope"; }, "tiny.gltf"},
     };
@@ -196,7 +243,8 @@ TEST(model, truncated_and_garbage_glb_files_are_refused) {
     test::TempDir dir;
     std::vector<std::uint8_t> glb;
     ASSERT_EQ(io::read_file(test::asset("Duck/Duck.glb"), &glb), "");
-    for (std::size_t keep : {std::size_t(0), std::size_t(11), std::size_t(100), glb.size() / 2, glb.size() - 1}) {
+    for (std::size_t keep :
+         {std::size_t(0), std::size_t(11), std::size_t(100), glb.size() / 2, glb.size() - 1}) {
         std::vector<std::uint8_t> cut(glb.begin(), glb.begin() + static_cast<std::ptrdiff_t>(keep));
         dir.write("cut.glb", cut);
         io::Model m;
@@ -215,8 +263,10 @@ TEST(model, obj_with_mtl_flips_v_and_binds_map_kd) {
     ASSERT_EQ(io::read_file(test::asset("details/TinyGrid.png"), &png), "");
     dir.write("grid.png", png);
     dir.write("quad.mtl", std::string("newmtl skin\nmap_Kd grid.png\n"));
-    dir.write("quad.obj", std::string("mtllib quad.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\nv 0.5 0.5 0\n"
-                                      "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl skin\nf 1/1 2/2 3/3\nf 3/3 2/2 4/4\n"));
+    dir.write(
+        "quad.obj",
+        std::string("mtllib quad.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\nv 0.5 0.5 0\n"
+                    "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl skin\nf 1/1 2/2 3/3\nf 3/3 2/2 4/4\n"));
     io::Model m;
     ASSERT_EQ(io::load_model(dir.file("quad.obj"), &m), "");
     ASSERT_EQ(m.scene.primitives.size(), 1u);

@@ -78,16 +78,26 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
         {R"({"version": 1})", "no 'model'"},
         {R"({"version": 1, "model": 5})", "model must be a string"},
         {R"({"version": 1, "model": "m", "stitches": {}})", "stitches must be an array"},
-        {R"({"version": 1, "model": "m", "stitches": [{"center": [0,0,0], "size": [1,1,1]}]})", "no 'detail'"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0], "size": [1,1,1]}]})", "stitches[0].center must be an array of 3 numbers"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,0,1]}]})", "'size' must be positive"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "rotation": [0,0,0,2]}]})", "unit quaternion"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "target": "albedo"}]})", "stitches[0].target is 'albedo'"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "blend": "burn"}]})", "blend is 'burn'"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": "full"}]})", "opacity must be a number"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": 3}]})", "'opacity' must lie in [0, 1]"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "facing": 1}]})", "facing must be true or false"},
-        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "padding": -3}]})", "padding must be"},
+        {R"({"version": 1, "model": "m", "stitches": [{"center": [0,0,0], "size": [1,1,1]}]})",
+         "no 'detail'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0], "size": [1,1,1]}]})",
+         "stitches[0].center must be an array of 3 numbers"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,0,1]}]})",
+         "'size' must be positive"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "rotation": [0,0,0,2]}]})",
+         "unit quaternion"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "target": "albedo"}]})",
+         "stitches[0].target is 'albedo'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "blend": "burn"}]})",
+         "blend is 'burn'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": "full"}]})",
+         "opacity must be a number"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": 3}]})",
+         "'opacity' must lie in [0, 1]"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "facing": 1}]})",
+         "facing must be true or false"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "padding": -3}]})",
+         "padding must be"},
     };
     for (const auto& c : cases) {
         io::Project p;
@@ -96,15 +106,18 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
         EXPECT_NE(e.find(c.needle), std::string::npos) << c.json << " -> " << e;
     }
     io::Project p;
-    EXPECT_NE(io::load_project("/nonexistent/p.json", &p, nullptr).find("not found"), std::string::npos);
+    EXPECT_NE(io::load_project("/nonexistent/p.json", &p, nullptr).find("not found"),
+              std::string::npos);
 }
 
 TEST(project, unknown_fields_are_kept_out_but_warned_about) {
     io::Project p;
     std::vector<std::string> warnings;
-    ASSERT_EQ(io::parse_project(R"({"version": 1, "model": "m", "colour": 1, "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "sparkle": true}]})",
-                                "w.json", "/x", &p, &warnings),
-              "");
+    ASSERT_EQ(
+        io::parse_project(
+            R"({"version": 1, "model": "m", "colour": 1, "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "sparkle": true}]})",
+            "w.json", "/x", &p, &warnings),
+        "");
     ASSERT_EQ(warnings.size(), 2u);
     EXPECT_NE(warnings[0].find("stitches[0].sparkle"), std::string::npos) << warnings[0];
 }

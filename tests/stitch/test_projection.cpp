@@ -55,18 +55,22 @@ TEST(face_selection, sliver_beyond_a_box_edge_is_rejected) {
     const glm::vec3 half(0.5f);
     // A thin sliver near the box's (+x, +y) edge, running along z, tilted so that only an
     // edge-cross-axis separates it: its bounds and its plane both overlap the box.
-    EXPECT_FALSE(detail::triangle_overlaps_box({1.2f, 0.0f, -1}, {0.0f, 1.2f, -1}, {0.0f, 1.2f, 1}, half));
-    EXPECT_TRUE(detail::triangle_overlaps_box({0.9f, 0.0f, -1}, {0.0f, 0.9f, -1}, {0.0f, 0.9f, 1}, half));
+    EXPECT_FALSE(
+        detail::triangle_overlaps_box({1.2f, 0.0f, -1}, {0.0f, 1.2f, -1}, {0.0f, 1.2f, 1}, half));
+    EXPECT_TRUE(
+        detail::triangle_overlaps_box({0.9f, 0.0f, -1}, {0.0f, 0.9f, -1}, {0.0f, 0.9f, 1}, half));
 }
 
 TEST(face_selection, facing_follows_the_geometric_normal) {
     Scene s = test::scene_of({test::unit_quad()}, 8, 8);
     const detail::Geometry g = detail::flatten_scene(s);
-    auto faces = detail::select_faces(g, detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1})), 0);
+    auto faces =
+        detail::select_faces(g, detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1})), 0);
     ASSERT_EQ(faces.size(), 2u);
     EXPECT_TRUE(faces[0].facing && faces[1].facing);
     const glm::quat flip = glm::angleAxis(glm::radians(180.0f), glm::vec3(0, 1, 0));
-    faces = detail::select_faces(g, detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1}, flip)), 0);
+    faces = detail::select_faces(
+        g, detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1}, flip)), 0);
     ASSERT_EQ(faces.size(), 2u);
     EXPECT_FALSE(faces[0].facing || faces[1].facing);
 }
@@ -88,7 +92,8 @@ TEST(uv_raster, conservative_coverage_includes_partly_covered_texels) {
 }
 
 TEST(uv_raster, repeat_wraps_a_triangle_shifted_by_one_tile) {
-    const detail::UvTriangle t = detail::make_uv_triangle({8.0f, 8.0f}, {16.0f, 8.0f}, {8.0f, 16.0f});
+    const detail::UvTriangle t =
+        detail::make_uv_triangle({8.0f, 8.0f}, {16.0f, 8.0f}, {8.0f, 16.0f});
     int min_i = 100, max_i = -1;
     detail::rasterize_uv(t, 8, 8, Wrap::Repeat, Wrap::Repeat, Rect{0, 0, 8, 8}, 0.0f,
                          [&](int i, int, float, float, float, float, float, bool) {
@@ -114,7 +119,8 @@ TEST(pixel_codec, srgb8_round_trips_every_byte_and_rounds_like_the_formula) {
 
 TEST(detail_sampling, magnification_is_bilinear_and_minification_averages) {
     DetailPyramid pyramid;
-    ASSERT_EQ(prepare_detail(test::solid_image(128, 128, 1, 2, 3), true, &pyramid), "");  // 8 levels
+    ASSERT_EQ(prepare_detail(test::solid_image(128, 128, 1, 2, 3), true, &pyramid),
+              "");  // 8 levels
     const glm::vec2 id_x(1, 0), id_y(0, 1);
     detail::Footprint fp = detail::make_footprint(id_x, id_y, pyramid);
     EXPECT_EQ(fp.taps, 1);

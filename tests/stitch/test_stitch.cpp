@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "support/scenes.h"
 #include "texstitch/live_preview.h"
 #include "texstitch/stitch.h"
-#include "support/scenes.h"
 
 namespace texstitch {
 namespace {
@@ -113,7 +113,8 @@ TEST(stitch, tilted_box_reads_the_detail_where_the_projection_says) {
         for (int i = 0; i < 64; ++i) {
             const glm::vec3 p((i + 0.5f) / 64.0f - 0.5f, 0.5f - (j + 0.5f) / 64.0f, 0.0f);
             const glm::vec3 local = glm::conjugate(q) * (p - box.center);
-            const bool inside = std::fabs(local.x) < 0.3f - 0.01f && std::fabs(local.y) < 0.4f - 0.01f &&
+            const bool inside = std::fabs(local.x) < 0.3f - 0.01f &&
+                                std::fabs(local.y) < 0.4f - 0.01f &&
                                 std::fabs(local.z) < 0.25f - 0.01f;
             const float alpha = test::f32_at(images[0], i, j, 3);
             if (!inside) continue;
@@ -137,7 +138,8 @@ TEST(stitch, cylinder_front_is_stamped_by_the_projection_and_the_back_is_not) {
     std::vector<Image> images{target};
     DetailPyramid d;
     ASSERT_EQ(prepare_detail(test::gradient_image(256, 256), true, &d), "");
-    const StackReport r = stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {0.8f, 0.8f, 2.0f}), StitchOptions{})});
+    const StackReport r =
+        stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {0.8f, 0.8f, 2.0f}), StitchOptions{})});
     ASSERT_GT(r.stitches[0].texels_written, 1000u);
     int front = 0;
     for (int j = 0; j < 64; ++j) {
@@ -151,8 +153,10 @@ TEST(stitch, cylinder_front_is_stamped_by_the_projection_and_the_back_is_not) {
                 continue;
             }
             if (std::fabs(p.x) > 0.38f || std::fabs(p.y) > 0.38f || p.z < 0.1f) continue;
-            ASSERT_NEAR(test::f32_at(images[0], i, j, 0), p.x / 0.8f + 0.5f, 3e-3f) << i << "," << j;
-            ASSERT_NEAR(test::f32_at(images[0], i, j, 1), 0.5f - p.y / 0.8f, 3e-3f) << i << "," << j;
+            ASSERT_NEAR(test::f32_at(images[0], i, j, 0), p.x / 0.8f + 0.5f, 3e-3f)
+                << i << "," << j;
+            ASSERT_NEAR(test::f32_at(images[0], i, j, 1), 0.5f - p.y / 0.8f, 3e-3f)
+                << i << "," << j;
             ++front;
         }
     }
@@ -168,8 +172,8 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
     Primitive p;
     p.name = "seamed quad";
     p.uv_sets.resize(1);
-    p.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {-0.5f, 0.5f, 0}, {0.5f, 0.5f, 0},
-                   {0.5f, -0.5f, 0},  {-0.5f, 0.5f, 0}};
+    p.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {-0.5f, 0.5f, 0},
+                   {0.5f, 0.5f, 0},   {0.5f, -0.5f, 0}, {-0.5f, 0.5f, 0}};
     p.uv_sets[0] = {{0.1f, 0.45f}, {0.45f, 0.45f}, {0.1f, 0.1f},
                     {0.9f, 0.1f},  {0.9f, 0.45f},  {0.55f, 0.1f}};
     p.indices = {0, 1, 2, 5, 4, 3};
@@ -180,7 +184,8 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
     ASSERT_EQ(prepare_detail(test::solid_image(16, 16, 255, 0, 0), true, &d), "");
     StitchOptions o;
     o.padding = 16;
-    const StackReport r = stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1.2f, 1.2f, 0.2f}), o)});
+    const StackReport r =
+        stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1.2f, 1.2f, 0.2f}), o)});
     ASSERT_GT(r.texels_padded, 0u);
     const std::vector<std::uint8_t>& cov = stitcher.coverage(0);
     // Every texel any triangle touches is stamped: no crack along the island borders.
@@ -200,8 +205,10 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
         const std::vector<float>& prev = green.back();
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x)
-                next[y * size + x] = 0.25f * (prev[(2 * y) * size * 2 + 2 * x] + prev[(2 * y) * size * 2 + 2 * x + 1] +
-                                              prev[(2 * y + 1) * size * 2 + 2 * x] + prev[(2 * y + 1) * size * 2 + 2 * x + 1]);
+                next[y * size + x] = 0.25f * (prev[(2 * y) * size * 2 + 2 * x] +
+                                              prev[(2 * y) * size * 2 + 2 * x + 1] +
+                                              prev[(2 * y + 1) * size * 2 + 2 * x] +
+                                              prev[(2 * y + 1) * size * 2 + 2 * x + 1]);
         green.push_back(next);
     }
     for (int level = 0; level <= 3; ++level) {
@@ -209,13 +216,16 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
         for (int j = 0; j < 128; ++j) {
             for (int i = 0; i < 128; ++i) {
                 if (cov[j * 128 + i] == 0) continue;
-                const float x = (i + 0.5f) / 128.0f * size - 0.5f, y = (j + 0.5f) / 128.0f * size - 0.5f;
+                const float x = (i + 0.5f) / 128.0f * size - 0.5f,
+                            y = (j + 0.5f) / 128.0f * size - 0.5f;
                 const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, size - 1);
                 const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, size - 1);
                 const int x1 = std::min(x0 + 1, size - 1), y1 = std::min(y0 + 1, size - 1);
-                const float g = std::max({green[level][y0 * size + x0], green[level][y0 * size + x1],
-                                          green[level][y1 * size + x0], green[level][y1 * size + x1]});
-                ASSERT_EQ(g, 0.0f) << "original colour shows at level " << level << " near " << i << "," << j;
+                const float g =
+                    std::max({green[level][y0 * size + x0], green[level][y0 * size + x1],
+                              green[level][y1 * size + x0], green[level][y1 * size + x1]});
+                ASSERT_EQ(g, 0.0f)
+                    << "original colour shows at level " << level << " near " << i << "," << j;
             }
         }
     }
@@ -227,8 +237,8 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
 TEST(stitch, padding_stops_at_other_islands) {
     Primitive p = test::unit_quad();
     // A second, unrelated island right next to the stamped one in UV, far away in space.
-    test::add_quad(p, {5, 5, 0}, {6, 5, 0}, {5, 6, 0}, {6, 6, 0}, {0.0f, 1.0f}, {0.05f, 1.0f}, {0.0f, 0.95f},
-                   {0.05f, 0.95f});
+    test::add_quad(p, {5, 5, 0}, {6, 5, 0}, {5, 6, 0}, {6, 6, 0}, {0.0f, 1.0f}, {0.05f, 1.0f},
+                   {0.0f, 0.95f}, {0.05f, 0.95f});
     // Shrink the unit quad's UVs to the right part of the texture.
     for (int k = 0; k < 4; ++k) p.uv_sets[0][k] = p.uv_sets[0][k] * 0.5f + glm::vec2(0.45f, 0.45f);
     Scene scene = test::scene_of({p}, 64, 64);
@@ -246,7 +256,8 @@ TEST(stitch, padding_stops_at_other_islands) {
         for (int i = 0; i < 5; ++i) {
             if (j < 60 || cov[j * 64 + i] == 0) continue;
             ++other_island;
-            ASSERT_EQ(std::memcmp(test::u8_at(images[0], i, j), test::u8_at(before, i, j), 4), 0) << i << "," << j;
+            ASSERT_EQ(std::memcmp(test::u8_at(images[0], i, j), test::u8_at(before, i, j), 4), 0)
+                << i << "," << j;
         }
     }
     EXPECT_GT(other_island, 0);
@@ -259,10 +270,10 @@ TEST(stitch, padding_stops_at_other_islands) {
 TEST(stitch, mirrored_uv_pair_is_stamped_once_and_reported) {
     Primitive p;
     p.name = "mirrored pair";
-    test::add_quad(p, {0.5f, -0.5f, 0}, {1.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {1.5f, 0.5f, 0}, {0, 1}, {1, 1}, {0, 0},
-                   {1, 0});
-    test::add_quad(p, {-1.5f, -0.5f, 0}, {-0.5f, -0.5f, 0}, {-1.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}, {1, 1}, {0, 1},
-                   {1, 0}, {0, 0});
+    test::add_quad(p, {0.5f, -0.5f, 0}, {1.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {1.5f, 0.5f, 0}, {0, 1},
+                   {1, 1}, {0, 0}, {1, 0});
+    test::add_quad(p, {-1.5f, -0.5f, 0}, {-0.5f, -0.5f, 0}, {-1.5f, 0.5f, 0}, {-0.5f, 0.5f, 0},
+                   {1, 1}, {0, 1}, {1, 0}, {0, 0});
     Scene scene = test::scene_of({p}, 32, 32);
     Stitcher stitcher(scene);
     std::vector<Image> images{test::solid_image(32, 32, 0, 0, 0)};
@@ -287,7 +298,8 @@ TEST(stitch, mirrored_uv_pair_is_stamped_once_and_reported) {
 TEST(stitch, occluder_hides_the_surface_behind_it) {
     Scene scene;
     scene.primitives = {test::unit_quad(0.0f), test::unit_quad(0.05f)};
-    for (int k = 0; k < 4; ++k) scene.primitives[1].positions[k].x = scene.primitives[1].positions[k].x * 0.5f - 0.25f;
+    for (int k = 0; k < 4; ++k)
+        scene.primitives[1].positions[k].x = scene.primitives[1].positions[k].x * 0.5f - 0.25f;
     scene.primitives[0].material = 0;
     scene.primitives[1].material = 1;
     scene.materials = {test::material_for(0), test::material_for(1)};
@@ -296,7 +308,8 @@ TEST(stitch, occluder_hides_the_surface_behind_it) {
     ASSERT_EQ(prepare_detail(test::solid_image(8, 8, 255, 255, 255), true, &d), "");
     for (bool occlusion : {true, false}) {
         Stitcher stitcher(scene);
-        std::vector<Image> images{test::solid_image(32, 32, 0, 0, 0), test::solid_image(32, 32, 0, 0, 0)};
+        std::vector<Image> images{test::solid_image(32, 32, 0, 0, 0),
+                                  test::solid_image(32, 32, 0, 0, 0)};
         StitchOptions o;
         o.occlusion = occlusion;
         stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1, 1, 0.4f}), o)});
@@ -368,7 +381,8 @@ TEST(stitch, opacity_angle_fade_and_depth_fade_scale_coverage) {
     Scene scene = test::scene_of({test::unit_quad()}, 8, 8);
     Stitcher stitcher(scene);
     Image white = test::gradient_image(4, 4);
-    for (std::size_t i = 0; i < 4 * 4 * 4; ++i) reinterpret_cast<float*>(white.pixels.data())[i] = 1.0f;
+    for (std::size_t i = 0; i < 4 * 4 * 4; ++i)
+        reinterpret_cast<float*>(white.pixels.data())[i] = 1.0f;
     DetailPyramid d;
     ASSERT_EQ(prepare_detail(white, true, &d), "");
     auto run = [&](StitchOptions o, Box b) {
@@ -387,7 +401,8 @@ TEST(stitch, opacity_angle_fade_and_depth_fade_scale_coverage) {
     fade.angle_fade_start = 45.0f;
     fade.angle_fade_end = 75.0f;
     const glm::quat tilt = glm::angleAxis(glm::radians(60.0f), glm::vec3(0, 1, 0));
-    const float t = (0.5f - std::cos(glm::radians(75.0f))) / (std::cos(glm::radians(45.0f)) - std::cos(glm::radians(75.0f)));
+    const float t = (0.5f - std::cos(glm::radians(75.0f))) /
+                    (std::cos(glm::radians(45.0f)) - std::cos(glm::radians(75.0f)));
     EXPECT_NEAR(run(fade, box_at({0, 0, 0}, {3, 3, 3}, tilt)), t * t * (3 - 2 * t), 1e-4f);
     // Depth fade over the back half: the quad at box z = -0.25 of depth 1 (a quarter from the
     // back face) gets half coverage.
@@ -410,7 +425,8 @@ TEST(stitch, large_detail_into_coarse_texture_is_area_averaged_and_warned) {
     std::vector<Image> images{test::solid_image(16, 16, 0, 0, 0)};
     const StackReport r = stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1, 1, 0.2f}))});
     for (int j = 0; j < 16; ++j)
-        for (int i = 0; i < 16; ++i) EXPECT_NEAR(test::decode_srgb8(test::u8_at(images[0], i, j)[0]), 0.5f, 0.01f);
+        for (int i = 0; i < 16; ++i)
+            EXPECT_NEAR(test::decode_srgb8(test::u8_at(images[0], i, j)[0]), 0.5f, 0.01f);
     bool warned = false;
     for (const Warning& w : r.stitches[0].warnings) {
         if (w.kind != WarningKind::LowTexelDensity) continue;
@@ -466,7 +482,8 @@ TEST(stitch, every_bad_layer_is_reported_and_skipped) {
         {"nan center", layer(colour, box_at({nan, 0, 0}, {1, 1, 1})), "'center'"},
         {"infinite size", layer(colour, box_at({0, 0, 0}, {INFINITY, 1, 1})), "'size'"},
         {"zero size", layer(colour, box_at({0, 0, 0}, {1, 0, 1})), "'size'"},
-        {"bad quaternion", layer(colour, box_at({0, 0, 0}, {1, 1, 1}, glm::quat(2, 0, 0, 0))), "'rotation'"},
+        {"bad quaternion", layer(colour, box_at({0, 0, 0}, {1, 1, 1}, glm::quat(2, 0, 0, 0))),
+         "'rotation'"},
         {"opacity", layer(colour, good, opacity), "'opacity'"},
         {"angles", layer(colour, good, angles), "'angleFade'"},
         {"depth fade", layer(colour, good, depth), "'depthFade'"},
@@ -478,9 +495,11 @@ TEST(stitch, every_bad_layer_is_reported_and_skipped) {
         std::vector<Image> images{test::solid_image(8, 8, 1, 2, 3)};
         const Image before = images[0];
         const StackReport r = stitcher.apply(images, {c.layer, layer(colour, good)});
-        EXPECT_NE(r.stitches[0].error.find(c.needle), std::string::npos) << c.what << ": " << r.stitches[0].error;
+        EXPECT_NE(r.stitches[0].error.find(c.needle), std::string::npos)
+            << c.what << ": " << r.stitches[0].error;
         EXPECT_EQ(r.stitches[1].error, "") << c.what;
-        EXPECT_EQ(test::u8_at(images[0], 4, 4)[0], 255) << "the good layer after " << c.what << " still applies";
+        EXPECT_EQ(test::u8_at(images[0], 4, 4)[0], 255)
+            << "the good layer after " << c.what << " still applies";
     }
     // An image that is not loaded at the declared size.
     std::vector<Image> wrong{test::solid_image(4, 4, 0, 0, 0)};

@@ -6,7 +6,8 @@
 
 namespace texstitch::test {
 
-Image solid_image(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a, int channels) {
+Image solid_image(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a,
+                  int channels) {
     Image img;
     img.width = w;
     img.height = h;
@@ -60,21 +61,22 @@ Material material_for(int image, Channel channel, Wrap wrap) {
     return m;
 }
 
-void add_quad(Primitive& prim, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec2 ua, glm::vec2 ub,
-              glm::vec2 uc, glm::vec2 ud) {
+void add_quad(Primitive& prim, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec2 ua,
+              glm::vec2 ub, glm::vec2 uc, glm::vec2 ud) {
     if (prim.uv_sets.empty()) prim.uv_sets.resize(1);
     const auto base = static_cast<std::uint32_t>(prim.positions.size());
     prim.positions.insert(prim.positions.end(), {a, b, c, d});
     prim.uv_sets[0].insert(prim.uv_sets[0].end(), {ua, ub, uc, ud});
-    prim.indices.insert(prim.indices.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+    prim.indices.insert(prim.indices.end(),
+                        {base, base + 1, base + 2, base + 2, base + 1, base + 3});
 }
 
 Primitive unit_quad(float z) {
     Primitive p;
     p.name = "quad";
     p.material = 0;
-    add_quad(p, {-0.5f, -0.5f, z}, {0.5f, -0.5f, z}, {-0.5f, 0.5f, z}, {0.5f, 0.5f, z}, {0, 1}, {1, 1}, {0, 0},
-             {1, 0});
+    add_quad(p, {-0.5f, -0.5f, z}, {0.5f, -0.5f, z}, {-0.5f, 0.5f, z}, {0.5f, 0.5f, z}, {0, 1},
+             {1, 1}, {0, 0}, {1, 0});
     return p;
 }
 
@@ -115,7 +117,8 @@ Primitive cylinder(float r, float h, int segments) {
 int max_byte_difference(const Image& a, const Image& b) {
     if (a.pixels.size() != b.pixels.size()) return 256;
     int m = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) m = std::max(m, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        m = std::max(m, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
     return m;
 }
 

@@ -10,8 +10,8 @@
 namespace texstitch::test {
 
 // An RGBA8 image filled with one colour.
-Image solid_image(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255,
-                  int channels = 4);
+Image solid_image(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b,
+                  std::uint8_t a = 255, int channels = 4);
 // An RGBA8 image of random opaque colours (fixed seed).
 Image random_image(int w, int h, unsigned seed, int channels = 4);
 // A linear float RGBA image whose red is s (0 at the left edge, 1 at the right edge) and whose
@@ -26,8 +26,8 @@ Material material_for(int image, Channel channel = Channel::BaseColor, Wrap wrap
 //     c ---- d      positions a..d, uv ua..ud (glTF uv, v down)
 //     |  \   |      triangles (a, b, c) and (c, b, d), counter-clockwise seen from +normal
 //     a ---- b
-void add_quad(Primitive& prim, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec2 ua, glm::vec2 ub,
-              glm::vec2 uc, glm::vec2 ud);
+void add_quad(Primitive& prim, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec2 ua,
+              glm::vec2 ub, glm::vec2 uc, glm::vec2 ud);
 
 // The unit quad [-0.5, 0.5]^2 at z, facing +Z, with identity UVs: u = x + 0.5, v = 0.5 - y.
 Primitive unit_quad(float z = 0.0f);
@@ -43,7 +43,8 @@ Primitive cylinder(float r, float h, int segments);
 int max_byte_difference(const Image& a, const Image& b);
 
 inline float f32_at(const Image& img, int x, int y, int c) {
-    return reinterpret_cast<const float*>(img.pixels.data())[(static_cast<std::size_t>(y) * img.width + x) * img.channels + c];
+    return reinterpret_cast<const float*>(
+        img.pixels.data())[(static_cast<std::size_t>(y) * img.width + x) * img.channels + c];
 }
 inline const std::uint8_t* u8_at(const Image& img, int x, int y) {
     return img.pixels.data() + (static_cast<std::size_t>(y) * img.width + x) * img.channels;

@@ -24,7 +24,9 @@ static bool floats(const char* s, int n, float* out) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: render_view MODEL --center x,y,z --size w,h,d [--rotation q] [--textures DIR] [--res N] -o OUT.png\n");
+        std::fprintf(stderr,
+                     "usage: render_view MODEL --center x,y,z --size w,h,d [--rotation q] "
+                     "[--textures DIR] [--res N] -o OUT.png\n");
         return 2;
     }
     std::string model_path = argv[1], textures, out = "view.png";
@@ -34,13 +36,20 @@ int main(int argc, char** argv) {
     for (int i = 2; i + 1 < argc; i += 2) {
         const std::string a = argv[i];
         float f[4];
-        if (a == "--center" && floats(argv[i + 1], 3, f)) view.frame.center = {f[0], f[1], f[2]};
-        else if (a == "--size" && floats(argv[i + 1], 3, f)) view.frame.size = {f[0], f[1], f[2]};
-        else if (a == "--rotation" && floats(argv[i + 1], 4, f)) view.frame.rotation = glm::quat(f[3], f[0], f[1], f[2]);
-        else if (a == "--textures") textures = argv[i + 1];
-        else if (a == "--res") res = std::atoi(argv[i + 1]);
-        else if (a == "--channel") parse_channel(argv[i + 1], &channel);
-        else if (a == "-o") out = argv[i + 1];
+        if (a == "--center" && floats(argv[i + 1], 3, f))
+            view.frame.center = {f[0], f[1], f[2]};
+        else if (a == "--size" && floats(argv[i + 1], 3, f))
+            view.frame.size = {f[0], f[1], f[2]};
+        else if (a == "--rotation" && floats(argv[i + 1], 4, f))
+            view.frame.rotation = glm::quat(f[3], f[0], f[1], f[2]);
+        else if (a == "--textures")
+            textures = argv[i + 1];
+        else if (a == "--res")
+            res = std::atoi(argv[i + 1]);
+        else if (a == "--channel")
+            parse_channel(argv[i + 1], &channel);
+        else if (a == "-o")
+            out = argv[i + 1];
     }
     io::Model model;
     std::string err = io::load_model(model_path, &model);
@@ -52,10 +61,15 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         if (!model.images[i].used) continue;
         io::ImageFileInfo info;
-        const std::string baked = textures.empty() ? "" : (std::filesystem::path(textures) / model.images[i].name).string();
-        if (!baked.empty() && std::filesystem::exists(baked)) err = io::read_image(baked, &images[i], &info);
-        else if (!model.images[i].path.empty()) err = io::read_image(model.images[i].path, &images[i], &info);
-        else err = io::read_image(model.images[i].embedded, model.images[i].name, &images[i], &info);
+        const std::string baked =
+            textures.empty() ? ""
+                             : (std::filesystem::path(textures) / model.images[i].name).string();
+        if (!baked.empty() && std::filesystem::exists(baked))
+            err = io::read_image(baked, &images[i], &info);
+        else if (!model.images[i].path.empty())
+            err = io::read_image(model.images[i].path, &images[i], &info);
+        else
+            err = io::read_image(model.images[i].embedded, model.images[i].name, &images[i], &info);
         if (!err.empty()) {
             std::fprintf(stderr, "%s\n", err.c_str());
             return 3;

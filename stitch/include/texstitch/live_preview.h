@@ -15,7 +15,7 @@
 namespace texstitch {
 
 class LivePreview {
-public:
+  public:
     // `stitcher` must outlive the preview. `sources` are the model's textures, untouched.
     LivePreview(Stitcher& stitcher, std::vector<Image> sources);
 
@@ -29,7 +29,7 @@ public:
     const std::vector<Image>& images() const { return images_; }
     const std::vector<Image>& sources() const { return sources_; }
 
-private:
+  private:
     struct Footprint {
         StitchLayer layer;
         std::vector<std::pair<int, Rect>> rects;  // per image: stamped texels grown by padding

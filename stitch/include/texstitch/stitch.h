@@ -120,7 +120,7 @@ std::string validate_layer(const Box& box, const StitchOptions& options);
 // Stitches layers onto images. Construct once per scene: it flattens the geometry and caches
 // per-image UV coverage, so several bakes (or the editor's live preview) reuse that work.
 class Stitcher {
-public:
+  public:
     // The scene is copied into a flat triangle list; `scene` need not outlive the Stitcher.
     explicit Stitcher(const Scene& scene);
     ~Stitcher();
@@ -151,7 +151,7 @@ public:
     struct Impl;
     Impl& impl() { return *impl_; }
 
-private:
+  private:
     std::unique_ptr<Impl> impl_;
 };
 

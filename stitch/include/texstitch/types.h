@@ -59,8 +59,8 @@ enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
 // How a material channel samples its texture.
 struct TextureBinding {
-    int image = -1;    // index into Scene::image_sizes and the caller's image array; -1 = none
-    int uv_set = 0;    // TEXCOORD_n
+    int image = -1;  // index into Scene::image_sizes and the caller's image array; -1 = none
+    int uv_set = 0;  // TEXCOORD_n
     // KHR_texture_transform as a 3x3 matrix acting on (u, v, 1); identity when absent.
     glm::mat3 uv_transform{1.0f};
     Wrap wrap_s = Wrap::Repeat;

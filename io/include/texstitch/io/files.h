@@ -20,7 +20,7 @@ std::string temp_path_beside(const std::string& path);
 // Same file (after resolving links), for refusing to write over inputs.
 bool same_file(const std::string& a, const std::string& b);
 
-std::string file_name(const std::string& path);  // "dir/a.png" -> "a.png"
+std::string file_name(const std::string& path);        // "dir/a.png" -> "a.png"
 std::string lower_extension(const std::string& path);  // ".png"
 
 }  // namespace texstitch::io

@@ -13,9 +13,10 @@
 namespace texstitch::io {
 
 struct ImageFileInfo {
-    std::string format;        // OpenImageIO format name: "png", "jpeg", "targa", "tiff", "openexr"
-    std::string extension;     // ".png", ...
-    std::string file_type;     // OpenImageIO type of the file's pixels: "uint8", "uint16", "half", "float"
+    std::string format;     // OpenImageIO format name: "png", "jpeg", "targa", "tiff", "openexr"
+    std::string extension;  // ".png", ...
+    std::string
+        file_type;  // OpenImageIO type of the file's pixels: "uint8", "uint16", "half", "float"
     std::string colour_space;  // as the file said it ("sRGB", "Linear", "Gamma2.2", or "")
     int width = 0, height = 0, channels = 0;
 };
@@ -31,13 +32,15 @@ std::string read_image_info(const std::vector<std::uint8_t>& bytes, const std::s
                             ImageFileInfo* info);
 
 // Decodes an image. Colour encoding: sRGB unless the file says linear (or holds float data).
-std::string read_image(const std::string& path, Image* out, ImageFileInfo* info, const ImageLimits& limits = {});
-std::string read_image(const std::vector<std::uint8_t>& bytes, const std::string& hint_name, Image* out,
-                       ImageFileInfo* info, const ImageLimits& limits = {});
+std::string read_image(const std::string& path, Image* out, ImageFileInfo* info,
+                       const ImageLimits& limits = {});
+std::string read_image(const std::vector<std::uint8_t>& bytes, const std::string& hint_name,
+                       Image* out, ImageFileInfo* info, const ImageLimits& limits = {});
 
 // Writes `image` to `path` like `like` (format from path's extension, pixel type, colour space).
 // Writes a temporary file beside `path` and renames it into place: `path` is never left partial,
 // and a previous file there stays intact if anything fails.
-std::string write_image_atomic(const std::string& path, const Image& image, const ImageFileInfo& like);
+std::string write_image_atomic(const std::string& path, const Image& image,
+                               const ImageFileInfo& like);
 
 }  // namespace texstitch::io

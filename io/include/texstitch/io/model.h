@@ -30,7 +30,7 @@ struct Model {
 };
 
 struct LoadLimits {
-    std::uint64_t max_file_bytes = 2ull << 30;   // 2 GiB
+    std::uint64_t max_file_bytes = 2ull << 30;  // 2 GiB
     std::uint64_t max_triangles = 50'000'000;
     int max_image_dimension = 16384;
 };

@@ -28,8 +28,9 @@ inline constexpr int kProjectVersion = 1;
 
 // Parses `text`; `name` is used in messages and `directory` stored in the result. Returns "" or
 // a one-line error naming the field ("shot.json: stitches[1].size must be 3 numbers").
-std::string parse_project(const std::string& text, const std::string& name, const std::string& directory,
-                          Project* out, std::vector<std::string>* warnings);
+std::string parse_project(const std::string& text, const std::string& name,
+                          const std::string& directory, Project* out,
+                          std::vector<std::string>* warnings);
 std::string load_project(const std::string& path, Project* out, std::vector<std::string>* warnings);
 
 std::string project_to_json(const Project& project);  // pretty-printed, every field written
