@@ -12,6 +12,7 @@
 
 #include "support/temp_dir.h"
 #include "texstitch/io/files.h"
+#include "texstitch/io/image_io.h"
 
 namespace texstitch {
 namespace {
@@ -160,6 +161,40 @@ TEST(cli, project_bake_refuses_the_sources_folder_unless_told) {
         << "the shared-texel warning reaches the artist";
     r = run("bake " + q(t.file("shot.json")) + " --allow-source-dir -o " + q(t.path()), t);
     EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST(cli, obj_models_bake_too_and_keep_a_16_bit_texture_16_bit) {
+    test::TempDir t;
+    // A quad facing +Z whose material samples a 16-bit RGB PNG.
+    Image grey;
+    grey.width = grey.height = 32;
+    grey.channels = 3;
+    grey.type = PixelType::U16;
+    grey.pixels.assign(32 * 32 * 3 * 2, 0x80);
+    io::ImageFileInfo like;
+    like.file_type = "uint16";
+    ASSERT_EQ(io::write_image_atomic(t.file("skin16.png"), grey, like), "");
+    t.write("quad.mtl", std::string("newmtl skin\nmap_Kd skin16.png\n"));
+    t.write(
+        "quad.obj",
+        std::string("mtllib quad.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\nv 0.5 0.5 0\n"
+                    "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl skin\nf 1/1 2/2 3/3\nf 3/3 2/2 4/4\n"));
+    Result r = run("bake --model " + q(t.file("quad.obj")) + " --detail " +
+                       q(test::asset("details/orientation_F.png")) +
+                       " --center 0,0,0 --size 1,1,0.2 -o " + q(t.file("out")),
+                   t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    Image out;
+    io::ImageFileInfo info;
+    ASSERT_EQ(io::read_image(t.file("out/skin16.png"), &out, &info), "");
+    EXPECT_EQ(info.file_type, "uint16");
+    EXPECT_EQ(out.channels, 3);
+    // The F's dark stem (detail x ~ 0.27, y ~ 0.5) lands where the OBJ's flipped v puts it:
+    // upright.
+    const auto* p = reinterpret_cast<const std::uint16_t*>(out.pixels.data());
+    EXPECT_LT(p[(16 * 32 + 9) * 3], 0x3000) << "stem missing";
+    EXPECT_EQ(p[(16 * 32 + 28) * 3], 0x8080)
+        << "transparent part of the detail changed the texture";
 }
 
 TEST(cli, info_describes_a_model) {
