@@ -21,9 +21,11 @@ include(texstitch_dependencies)
 # Layers, each depending only on the ones above it:
 #   stitch  (glm only: the algorithm, no files, no GL)
 #   io      (tinygltf, tinyobjloader, OpenImageIO, nlohmann-json: files in and out)
+#   engine  (GL rendering into the current context; never creates one)
 #   app     (the texstitch executable: command line, later the editor)
 add_subdirectory(stitch)
 add_subdirectory(io)
+add_subdirectory(engine)
 add_subdirectory(app)
 
 if(TEXSTITCH_BUILD_TESTS)

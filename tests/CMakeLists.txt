@@ -33,3 +33,19 @@ target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_cli PRIVATE texstitch::io nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
 add_dependencies(test_cli texstitch)
 gtest_discover_tests(test_cli PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+
+# Engine tests draw into an OSMesa context; they link Mesa's libOSMesa as their GL provider.
+find_library(OSMESA_LIBRARY OSMesa)
+if(OSMESA_LIBRARY)
+  add_library(texstitch_offscreen STATIC support/osmesa_context.cpp support/image_compare.cpp)
+  target_include_directories(texstitch_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(texstitch_offscreen PUBLIC ${OSMESA_LIBRARY} texstitch::io texstitch::stitch PRIVATE texstitch_warnings)
+
+  add_executable(test_engine engine/test_viewport.cpp)
+  target_compile_definitions(test_engine PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                 TEXSTITCH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  target_link_libraries(test_engine PRIVATE texstitch_offscreen texstitch::engine texstitch_bake GTest::gtest_main texstitch_warnings)
+  gtest_discover_tests(test_engine PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+else()
+  message(WARNING "libOSMesa not found: the GL tests (label gl) are not built")
+endif()

@@ -436,6 +436,11 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
     for (const tinygltf::Material& mat : m.materials) {
         Material out_mat;
         out_mat.name = mat.name;
+        if (mat.pbrMetallicRoughness.baseColorFactor.size() == 4) {
+            const auto& f = mat.pbrMetallicRoughness.baseColorFactor;
+            out_mat.base_color_factor = glm::vec4(static_cast<float>(f[0]), static_cast<float>(f[1]),
+                                                  static_cast<float>(f[2]), static_cast<float>(f[3]));
+        }
         const auto& pbr = mat.pbrMetallicRoughness;
         std::string e = bind(mat.name, "baseColorTexture", pbr.baseColorTexture.index,
                              pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions,

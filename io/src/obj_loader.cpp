@@ -52,6 +52,8 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
     for (const tinyobj::material_t& m : reader.GetMaterials()) {
         Material mat;
         mat.name = m.name;
+        // With a diffuse map, OBJ viewers show the map as it is; without one, Kd.
+        if (m.diffuse_texname.empty()) mat.base_color_factor = glm::vec4(m.diffuse[0], m.diffuse[1], m.diffuse[2], 1.0f);
         mat.channels[static_cast<int>(Channel::BaseColor)].image = image_for(m.diffuse_texname);
         mat.channels[static_cast<int>(Channel::Normal)].image =
             image_for(!m.normal_texname.empty() ? m.normal_texname : m.bump_texname);

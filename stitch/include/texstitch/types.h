@@ -70,6 +70,7 @@ struct TextureBinding {
 struct Material {
     std::string name;
     std::array<TextureBinding, kChannelCount> channels{};
+    glm::vec4 base_color_factor{1.0f};  // linear RGBA; for display (the stitch does not use it)
 };
 
 // One triangle list in scene space.

@@ -1,0 +1,22 @@
+# Turns the GLSL files in shaders/ into a header of string constants, so the executables need no
+# shader files at run time. Invoked with -DOUT=... -DSHADERS=a.vert;b.frag
+set(content "// Generated from shaders/ by engine/embed_shaders.cmake. Do not edit.\n#pragma once\nnamespace texstitch::engine::shaders {\n")
+foreach(file IN LISTS SHADERS)
+  get_filename_component(name "${file}" NAME)
+  string(REPLACE "." "_" id "${name}")
+  string(MAKE_C_IDENTIFIER "${id}" id)
+  file(READ "${file}" text)
+  # kMeshVert from mesh_vert
+  string(REGEX REPLACE "_(.)" ";\\1" parts "${id}")
+  set(camel "k")
+  foreach(part IN LISTS parts)
+    string(SUBSTRING "${part}" 0 1 first)
+    string(SUBSTRING "${part}" 1 -1 rest)
+    string(TOUPPER "${first}" first)
+    string(APPEND camel "${first}${rest}")
+  endforeach()
+  string(APPEND content "inline constexpr const char* ${camel} = R\"glsl(${text})glsl\";\n")
+endforeach()
+string(APPEND content "}  // namespace texstitch::engine::shaders\n")
+file(WRITE "${OUT}.tmp" "${content}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)

@@ -1,0 +1,37 @@
+#version 330 core
+// Base colour under a simple key + fill light (or unlit), written sRGB-encoded: the framebuffer
+// is treated as 8-bit sRGB whatever the context provides, so a window and an OSMesa buffer show
+// the same bytes.
+in vec3 v_normal;
+in vec2 v_uv;
+in vec3 v_position;
+
+uniform sampler2D u_base_color;  // an sRGB texture: sampling returns linear values
+uniform bool u_has_texture;
+uniform vec4 u_base_factor;      // linear
+uniform bool u_lit;
+uniform vec3 u_eye;
+
+out vec4 frag_color;
+
+vec3 linear_to_srgb(vec3 l) {
+    vec3 lo = l * 12.92;
+    vec3 hi = 1.055 * pow(l, vec3(1.0 / 2.4)) - 0.055;
+    return mix(hi, lo, vec3(lessThanEqual(l, vec3(0.0031308))));
+}
+
+void main() {
+    vec4 base = u_base_factor;
+    if (u_has_texture) base *= texture(u_base_color, v_uv);
+    vec3 colour = base.rgb;
+    if (u_lit) {
+        vec3 n = normalize(v_normal);
+        vec3 to_eye = normalize(u_eye - v_position);
+        if (dot(n, to_eye) < 0.0) n = -n;  // light both sides, as artists expect of thin shells
+        vec3 key = normalize(to_eye + vec3(0.3, 0.6, 0.2));
+        float diffuse = max(dot(n, key), 0.0);
+        float fill = 0.5 + 0.5 * n.y;
+        colour = base.rgb * (0.25 * fill + 0.85 * diffuse);
+    }
+    frag_color = vec4(linear_to_srgb(clamp(colour, 0.0, 1.0)), 1.0);
+}

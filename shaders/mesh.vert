@@ -1,0 +1,18 @@
+#version 330 core
+// The model in scene space, with the base-colour UVs (KHR_texture_transform applied on the CPU).
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+
+uniform mat4 u_view_projection;
+
+out vec3 v_normal;
+out vec2 v_uv;
+out vec3 v_position;
+
+void main() {
+    v_normal = a_normal;
+    v_uv = a_uv;
+    v_position = a_position;
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
