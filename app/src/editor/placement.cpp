@@ -1,0 +1,93 @@
+#include "placement.h"
+
+#include <cmath>
+#include <limits>
+
+namespace texstitch::editor {
+
+Ray ray_through_pixel(const engine::OrbitCamera& camera, float x, float y, int width, int height) {
+    const glm::mat4 inv = glm::inverse(camera.view_projection());
+    const float nx = 2.0f * x / static_cast<float>(width) - 1.0f;
+    const float ny = 1.0f - 2.0f * y / static_cast<float>(height);
+    const glm::vec4 near_h = inv * glm::vec4(nx, ny, -1.0f, 1.0f);
+    const glm::vec4 far_h = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
+    const glm::vec3 a = glm::vec3(near_h) / near_h.w, b = glm::vec3(far_h) / far_h.w;
+    return Ray{camera.eye(), glm::normalize(b - a)};
+}
+
+std::optional<SurfaceHit> pick_surface(const Scene& scene, const Ray& ray) {
+    std::optional<SurfaceHit> best;
+    float best_t = std::numeric_limits<float>::infinity();
+    for (std::size_t pi = 0; pi < scene.primitives.size(); ++pi) {
+        const Primitive& p = scene.primitives[pi];
+        for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3) {
+            const glm::vec3& v0 = p.positions[p.indices[t]];
+            const glm::vec3& v1 = p.positions[p.indices[t + 1]];
+            const glm::vec3& v2 = p.positions[p.indices[t + 2]];
+            // Moller-Trumbore.
+            const glm::vec3 e1 = v1 - v0, e2 = v2 - v0;
+            const glm::vec3 pv = glm::cross(ray.direction, e2);
+            const float det = glm::dot(e1, pv);
+            if (std::fabs(det) < 1e-12f) continue;
+            const float inv = 1.0f / det;
+            const glm::vec3 tv = ray.origin - v0;
+            const float u = glm::dot(tv, pv) * inv;
+            if (u < 0.0f || u > 1.0f) continue;
+            const glm::vec3 qv = glm::cross(tv, e1);
+            const float v = glm::dot(ray.direction, qv) * inv;
+            if (v < 0.0f || u + v > 1.0f) continue;
+            const float d = glm::dot(e2, qv) * inv;
+            if (d <= 0.0f || d >= best_t) continue;
+            best_t = d;
+            SurfaceHit hit;
+            hit.distance = d;
+            hit.point = ray.origin + d * ray.direction;
+            glm::vec3 n = glm::cross(e1, e2);
+            if (p.normals.size() == p.positions.size()) {
+                n = (1.0f - u - v) * p.normals[p.indices[t]] + u * p.normals[p.indices[t + 1]] +
+                    v * p.normals[p.indices[t + 2]];
+            }
+            n = glm::normalize(n);
+            if (glm::dot(n, ray.direction) > 0.0f) n = -n;  // the side the viewer sees
+            hit.normal = n;
+            hit.primitive = pi;
+            hit.triangle = t / 3;
+            best = hit;
+        }
+    }
+    return best;
+}
+
+Box place_on_surface(const Box& box, const SurfaceHit& hit) {
+    const glm::vec3 z = glm::normalize(hit.normal);
+    const glm::vec3 old_up = glm::mat3_cast(glm::normalize(box.rotation))[1];
+    glm::vec3 up = old_up - glm::dot(old_up, z) * z;
+    if (glm::dot(up, up) < 1e-8f) {
+        up = glm::vec3(0.0f, 1.0f, 0.0f) - z.y * z;
+        if (glm::dot(up, up) < 1e-8f) up = glm::vec3(0.0f, 0.0f, -1.0f) - z.z * z;
+    }
+    up = glm::normalize(up);
+    const glm::vec3 x = glm::cross(up, z);
+    Box out = box;
+    out.center = hit.point;
+    out.rotation = glm::normalize(glm::quat_cast(glm::mat3(x, up, z)));
+    return out;
+}
+
+Box follow_camera(const Box& box, const engine::OrbitCamera& camera, float view_fraction) {
+    const glm::vec3 z = -camera.forward();
+    const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), z));
+    const glm::vec3 y = glm::cross(z, x);
+    const float view_height = 2.0f * camera.distance * std::tan(0.5f * camera.fov_y);
+    const float aspect = box.size.x / box.size.y;
+    const float depth_ratio = box.size.z / box.size.x;
+    Box out = box;
+    out.center = camera.target;
+    out.rotation = glm::normalize(glm::quat_cast(glm::mat3(x, y, z)));
+    out.size.y = view_fraction * view_height;
+    out.size.x = out.size.y * aspect;
+    out.size.z = out.size.x * depth_ratio;
+    return out;
+}
+
+}  // namespace texstitch::editor
