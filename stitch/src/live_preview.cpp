@@ -19,16 +19,6 @@ bool same_layer(const StitchLayer& a, const StitchLayer& b) {
            x.padding == y.padding;
 }
 
-void add_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r) {
-    if (r.empty()) return;
-    auto it =
-        std::find_if(list.begin(), list.end(), [&](const auto& p) { return p.first == image; });
-    if (it == list.end())
-        list.emplace_back(image, r);
-    else
-        it->second = rect_union(it->second, r);
-}
-
 bool overlaps(const std::vector<std::pair<int, Rect>>& a,
               const std::vector<std::pair<int, Rect>>& b) {
     for (const auto& [ia, ra] : a) {
@@ -57,12 +47,12 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         const bool had = i < previous_.size(), has = i < layers.size();
         if (!first_ && had && has && same_layer(previous_[i].layer, layers[i])) continue;
         if (had && !first_) {
-            for (const auto& [image, r] : previous_[i].rects) add_rect(dirty, image, r);
+            for (const auto& [image, r] : previous_[i].rects) add_image_rect(dirty, image, r);
         }
         if (has) {
             changed[i] = true;
             planned[i] = impl.plan(layers[i]);
-            for (const auto& [image, r] : planned[i]) add_rect(dirty, image, r);
+            for (const auto& [image, r] : planned[i]) add_image_rect(dirty, image, r);
         }
     }
     if (!first_ && dirty.empty() && layers.size() == previous_.size()) {
@@ -102,8 +92,9 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         for (const ImageReport& ir : r.images) {
             if (ir.texels_written == 0) continue;
             const ImageSize size = impl.geo.image_sizes[static_cast<std::size_t>(ir.image)];
-            add_rect(next[i].rects, ir.image,
-                     rect_grow(ir.changed, layers[i].options.padding, size.width, size.height));
+            add_image_rect(
+                next[i].rects, ir.image,
+                rect_grow(ir.changed, layers[i].options.padding, size.width, size.height));
         }
         report.stitches[i] = std::move(r);
     }

@@ -325,13 +325,7 @@ std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer)
         const UvTriangle uv = uv_triangle(geo, channel, f.triangle, size.width, size.height);
         const Rect b = stored_bounds(uv, size.width, size.height, wrap_s_of(ch.wrap[f.triangle]),
                                      wrap_t_of(ch.wrap[f.triangle]));
-        if (b.empty()) continue;
-        auto it =
-            std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == image; });
-        if (it == out.end())
-            out.emplace_back(image, b);
-        else
-            it->second = rect_union(it->second, b);
+        add_image_rect(out, image, b);
     }
     for (auto& [image, r] : out) {
         const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];

@@ -106,6 +106,17 @@ Rect rect_grow(const Rect& r, int by, int width, int height) {
             std::min(height, r.y1 + by)};
 }
 
+void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r) {
+    if (r.empty()) return;
+    for (auto& [i, rect] : list) {
+        if (i == image) {
+            rect = rect_union(rect, r);
+            return;
+        }
+    }
+    list.emplace_back(image, r);
+}
+
 std::string validate_layer(const Box& box, const StitchOptions& o) {
     const float values[] = {box.center.x,   box.center.y,   box.center.z,   box.rotation.x,
                             box.rotation.y, box.rotation.z, box.rotation.w, box.size.x,

@@ -105,6 +105,22 @@ inline void nearest_barycentrics(const UvTriangle& t, float x, float y, float* w
 // (i, j) is the stored texel, (x, y) the unwrapped texel centre and w the barycentrics there.
 // Only texels inside `clip` (stored coordinates) are visited. Triangles whose bounds span more
 // than `max_tiles` texture tiles along an axis are skipped as broken UVs.
+// On the row where the edge functions are w_k = a_k x + r_k, narrows [x_lo, x_hi] to the centres x
+// with every w_k >= -slack_k. Returns false if no x qualifies because some a_k is zero.
+inline bool row_span(const UvTriangle& t, const float r[3], const float slack[3], float* x_lo,
+                     float* x_hi) {
+    for (int k = 0; k < 3; ++k) {
+        const float bound = -slack[k] - r[k];
+        if (t.a[k] > 0.0f)
+            *x_lo = std::max(*x_lo, bound / t.a[k]);
+        else if (t.a[k] < 0.0f)
+            *x_hi = std::min(*x_hi, bound / t.a[k]);
+        else if (0.0f < bound)
+            return false;
+    }
+    return true;
+}
+
 // reach: 0 visits texels whose centre is inside; 0.5 texels whose square the triangle touches
 // (conservative coverage); 1 texels whose bilinear support [c - 1, c + 1] it touches.
 template <class F>
@@ -130,19 +146,8 @@ void rasterize_uv(const UvTriangle& t, int width, int height, Wrap wrap_s, Wrap 
         const float y = float(j) + 0.5f;
         const float r[3] = {t.b[0] * y + t.c[0], t.b[1] * y + t.c[1], t.b[2] * y + t.c[2]};
         const float sl[3] = {s0, s1, s2};
-        // The span of texel centres x = i + 0.5 where every w_k = a_k x + r_k >= -slack_k.
         float x_lo = float(i0) + 0.5f, x_hi = float(i1) - 0.5f;
-        bool empty = false;
-        for (int k = 0; k < 3; ++k) {
-            const float bound = -sl[k] - r[k];
-            if (t.a[k] > 0.0f)
-                x_lo = std::max(x_lo, bound / t.a[k]);
-            else if (t.a[k] < 0.0f)
-                x_hi = std::min(x_hi, bound / t.a[k]);
-            else if (0.0f < bound)
-                empty = true;
-        }
-        if (empty || !(x_lo <= x_hi)) continue;
+        if (!row_span(t, r, sl, &x_lo, &x_hi) || !(x_lo <= x_hi)) continue;
         // One texel of margin each side against rounding; the exact test below decides.
         const int first = std::max(i0, static_cast<int>(std::floor(x_lo - 0.5f)) - 1);
         const int last = std::min(i1 - 1, static_cast<int>(std::ceil(x_hi - 0.5f)) + 1);
@@ -196,18 +201,9 @@ void for_each_centre_span(const UvTriangle& t, int width, int height, Wrap wrap_
             return t.a[0] * x + r[0] >= 0.0f && t.a[1] * x + r[1] >= 0.0f &&
                    t.a[2] * x + r[2] >= 0.0f;
         };
+        const float no_slack[3] = {0.0f, 0.0f, 0.0f};
         float x_lo = float(i0) + 0.5f, x_hi = float(i1) - 0.5f;
-        bool empty = false;
-        for (int e = 0; e < 3; ++e) {
-            const float bound = -r[e];
-            if (t.a[e] > 0.0f)
-                x_lo = std::max(x_lo, bound / t.a[e]);
-            else if (t.a[e] < 0.0f)
-                x_hi = std::min(x_hi, bound / t.a[e]);
-            else if (0.0f < bound)
-                empty = true;
-        }
-        if (empty || !(x_lo <= x_hi + 1.0f)) continue;
+        if (!row_span(t, r, no_slack, &x_lo, &x_hi) || !(x_lo <= x_hi + 1.0f)) continue;
         int first = std::max(i0, static_cast<int>(std::ceil(x_lo - 0.5f)));
         int last = std::min(i1 - 1, static_cast<int>(std::floor(x_hi - 0.5f)));
         // The division may round a texel either way at the ends: settle them with the exact test.

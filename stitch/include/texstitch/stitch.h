@@ -33,6 +33,8 @@ struct Rect {
 Rect rect_union(const Rect& a, const Rect& b);
 Rect rect_intersection(const Rect& a, const Rect& b);
 Rect rect_grow(const Rect& r, int by, int width, int height);  // clamped to the image
+// Adds `r` to the entry for `image` in a per-image list of rects (their union), or appends one.
+void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r);
 
 // The detail prepared for sampling: linear light (colour targets) or raw data (data targets),
 // premultiplied by its straight alpha, as a box-filtered mip pyramid, level 0 first. Stored as
