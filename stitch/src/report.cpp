@@ -15,27 +15,6 @@ std::string format_point(const glm::vec3& p) {
                   static_cast<double>(p.y), static_cast<double>(p.z));
     return buf;
 }
-// Cheap reject before rasterising: can the triangle's texel bounds (wrapped) meet `r`?
-bool axis_may_touch(float lo, float hi, int n, Wrap wrap, int r0, int r1) {
-    if (wrap != Wrap::ClampToEdge) {
-        if (hi - lo >= static_cast<float>(n)) return true;
-        const float shift = std::floor(lo / static_cast<float>(n)) * static_cast<float>(n);
-        lo -= shift;
-        hi -= shift;
-        if (hi > static_cast<float>(n) || wrap == Wrap::MirroredRepeat)
-            return true;  // crosses a tile edge or mirrors
-    }
-    return hi >= static_cast<float>(r0) - 1.0f && lo <= static_cast<float>(r1) + 1.0f;
-}
-
-bool may_touch(const glm::vec2* uv, const glm::vec2& scale, Wrap ws, Wrap wt, const Rect& r) {
-    const glm::vec2 a = uv[0] * scale, b = uv[1] * scale, c = uv[2] * scale;
-    return axis_may_touch(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}),
-                          static_cast<int>(scale.x), ws, r.x0, r.x1) &&
-           axis_may_touch(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}),
-                          static_cast<int>(scale.y), wt, r.y0, r.y1);
-}
-
 }  // namespace
 
 void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
@@ -57,15 +36,12 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
         if (ch.image[t] != image) continue;
         if (std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(t)))
             continue;
-        const glm::vec2* uv = &ch.uv[t * 3];
-        const glm::vec2 scale(static_cast<float>(W), static_cast<float>(H));
-        if (!may_touch(uv, scale, static_cast<Wrap>(ch.wrap[t] & 0xF),
-                       static_cast<Wrap>(ch.wrap[t] >> 4), changed))
-            continue;
-        const UvTriangle tri = make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
+        const UvTriangle tri = uv_triangle(g, channel, t, W, H);
+        if (tri.degenerate) continue;
+        const Wrap ws = wrap_s_of(ch.wrap[t]), wt = wrap_t_of(ch.wrap[t]);
+        if (rect_intersection(stored_bounds(tri, W, H, ws, wt), changed).empty()) continue;
         std::size_t hits = 0;
-        rasterize_uv(tri, W, H, static_cast<Wrap>(ch.wrap[t] & 0xF),
-                     static_cast<Wrap>(ch.wrap[t] >> 4), changed, 0.0f,
+        rasterize_uv(tri, W, H, ws, wt, changed, 0.0f,
                      [&](int i, int j, float, float, float, float, float, bool inside) {
                          std::uint8_t& m = marks[static_cast<std::size_t>(j) * W + i];
                          if (!inside || (m != 1 && m != 2)) return;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry.h"
 #include "texstitch/stitch.h"
 
 namespace texstitch::detail {
@@ -228,6 +229,56 @@ void for_each_centre_span(const UvTriangle& t, int width, int height, Wrap wrap_
             i += n;
         }
     }
+}
+
+// Geometry's packed per-triangle wrap modes.
+inline Wrap wrap_s_of(std::uint8_t packed) {
+    return static_cast<Wrap>(packed & 0xF);
+}
+inline Wrap wrap_t_of(std::uint8_t packed) {
+    return static_cast<Wrap>(packed >> 4);
+}
+
+// The stored texel range [lo, hi) that unwrapped texels [i0, i1) land on.
+inline void stored_range(int i0, int i1, int n, Wrap wrap, int* lo, int* hi) {
+    if (wrap == Wrap::ClampToEdge) {
+        *lo = std::max(i0, 0);
+        *hi = std::min(i1, n);
+        return;
+    }
+    const auto tile = [n](int i) { return i >= 0 ? i / n : -((-i + n - 1) / n); };
+    if (i1 - i0 >= n || tile(i0) != tile(i1 - 1)) {
+        *lo = 0;
+        *hi = n;
+        return;
+    }
+    const int a = wrap_index(i0, n, wrap), b = wrap_index(i1 - 1, n, wrap);
+    *lo = std::min(a, b);
+    *hi = std::max(a, b) + 1;
+}
+
+// The stored texels a face may touch (its UV bounds plus two texels, wrapped), or an empty rect
+// for broken UVs spanning more than 8 tiles.
+inline Rect stored_bounds(const UvTriangle& t, int w, int h, Wrap ws, Wrap wt) {
+    // Two texels beyond the UV bounds: the bilinear border pass reaches one texel further.
+    const float lo_x = std::min({t.xy[0].x, t.xy[1].x, t.xy[2].x}) - 2.0f;
+    const float hi_x = std::max({t.xy[0].x, t.xy[1].x, t.xy[2].x}) + 2.0f;
+    const float lo_y = std::min({t.xy[0].y, t.xy[1].y, t.xy[2].y}) - 2.0f;
+    const float hi_y = std::max({t.xy[0].y, t.xy[1].y, t.xy[2].y}) + 2.0f;
+    if (!(hi_x - lo_x < 8.0f * w) || !(hi_y - lo_y < 8.0f * h)) return {};
+    Rect r;
+    stored_range(static_cast<int>(std::floor(lo_x)), static_cast<int>(std::ceil(hi_x)), w, ws,
+                 &r.x0, &r.x1);
+    stored_range(static_cast<int>(std::floor(lo_y)), static_cast<int>(std::ceil(hi_y)), h, wt,
+                 &r.y0, &r.y1);
+    return r.empty() ? Rect{} : r;
+}
+
+// Triangle t's UVs in `channel` scaled to a w x h texture's texel_xy.
+inline UvTriangle uv_triangle(const Geometry& g, int channel, std::uint32_t t, int w, int h) {
+    const glm::vec2* uv = &g.channels[channel].uv[static_cast<std::size_t>(t) * 3];
+    const glm::vec2 scale(static_cast<float>(w), static_cast<float>(h));
+    return make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
 }
 
 }  // namespace texstitch::detail
