@@ -1,7 +1,8 @@
 # The engine: renders a Scene into whatever GL context is current. It calls GL entry points
 # directly; each executable links its GL provider (the editor GLVND's libOpenGL, the offscreen
 # tests libOSMesa), so one code path serves both.
-set(TEXSTITCH_SHADERS ${CMAKE_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_SOURCE_DIR}/shaders/mesh.frag)
+set(TEXSTITCH_SHADERS ${CMAKE_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_SOURCE_DIR}/shaders/mesh.frag
+                      ${CMAKE_SOURCE_DIR}/shaders/overlay.vert ${CMAKE_SOURCE_DIR}/shaders/overlay.frag)
 set(TEXSTITCH_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/shaders.h)
 add_custom_command(
   OUTPUT ${TEXSTITCH_SHADER_HEADER}

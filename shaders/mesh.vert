@@ -1,18 +1,22 @@
 #version 330 core
-// The model in scene space, with the base-colour UVs (KHR_texture_transform applied on the CPU).
+// The model in scene space, with the base-colour and normal-map UVs (KHR_texture_transform
+// applied on the CPU).
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec2 a_normal_uv;
 
 uniform mat4 u_view_projection;
 
 out vec3 v_normal;
 out vec2 v_uv;
+out vec2 v_normal_uv;
 out vec3 v_position;
 
 void main() {
     v_normal = a_normal;
     v_uv = a_uv;
+    v_normal_uv = a_normal_uv;
     v_position = a_position;
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

@@ -46,6 +46,12 @@ if(OSMESA_LIBRARY)
                                                  TEXSTITCH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_link_libraries(test_engine PRIVATE texstitch_offscreen texstitch::engine texstitch_bake GTest::gtest_main texstitch_warnings)
   gtest_discover_tests(test_engine PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+
+  # The whole editor window (ImGui included) with synthesized input, drawn by OSMesa.
+  add_executable(test_editor_window editor/test_editor_window.cpp)
+  target_compile_definitions(test_editor_window PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
+  target_link_libraries(test_editor_window PRIVATE texstitch_offscreen texstitch_editor_ui GTest::gtest_main texstitch_warnings)
+  gtest_discover_tests(test_editor_window PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 else()
   message(WARNING "libOSMesa not found: the GL tests (label gl) are not built")
 endif()

@@ -98,8 +98,33 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         }
         report.stitches[i] = std::move(r);
     }
-    for (const auto& [image, r] : dirty) {
-        report.texels_padded += impl.pad(images_[static_cast<std::size_t>(image)], image, r);
+    // Pad the dirty texels and the gutter around them as far as any layer's padding reaches: a
+    // gutter texel outside the dirty rect may take its value from a covered texel inside it,
+    // whose colour just changed. Gutter texels hold either their source value or a padded copy,
+    // so that ring is restored from the sources (gutter only) and padded again.
+    int reach = 0;
+    for (const StitchLayer& l : layers) {
+        reach = l.options.padding < 0 ? -1 : (reach < 0 ? reach : std::max(reach, l.options.padding));
+    }
+    for (auto& [image, r] : dirty) {
+        Image& img = images_[static_cast<std::size_t>(image)];
+        const Image& src = sources_[static_cast<std::size_t>(image)];
+        const Rect grown = reach < 0 ? Rect{0, 0, img.width, img.height}
+                                     : rect_grow(r, reach, img.width, img.height);
+        if (img.pixels.size() == src.pixels.size() && grown.area() > r.area()) {
+            const std::vector<std::uint8_t>& coverage = stitcher_.coverage(image);
+            const std::size_t px = pixel_bytes(img);
+            for (int y = grown.y0; y < grown.y1; ++y) {
+                for (int x = grown.x0; x < grown.x1; ++x) {
+                    if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) continue;
+                    const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
+                    if (coverage[i] != 0) continue;
+                    std::memcpy(img.pixels.data() + i * px, src.pixels.data() + i * px, px);
+                }
+            }
+        }
+        r = grown;
+        report.texels_padded += impl.pad(img, image, r);
     }
     for (const Footprint& f : next) {
         for (const auto& [image, r] : f.rects) {

@@ -415,7 +415,10 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                         rect_intersection(stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]),
                                                         wrap_t_of(ch.wrap[f.triangle])),
                                           limit);
-                    if (s.bounds.empty()) continue;
+                    // A face clipped away entirely is kept (with empty bounds, so it stamps
+                    // nothing): which edges are open must not depend on the clip, or a
+                    // re-stitch clipped to a dirty rect would stamp border texels differently
+                    // from the full stitch.
                     for (int k = 0; k < 3; ++k) {
                         s.box[k] = f.box[k];
                         s.normal[k] =
@@ -531,11 +534,15 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     [&](int jj, int ii, int n, float x, float y) {
                         std::size_t idx =
                             static_cast<std::size_t>(jj) * W + static_cast<std::size_t>(ii);
-                        glm::vec3 p = s.origin + x * s.dx + y * s.dy;
-                        glm::vec2 dp = s.detail_origin + x * s.detail_dx + y * s.detail_dy;
-                        for (int k = 0; k < n;
-                             ++k, ++idx, x += 1.0f, p += s.dx, dp += s.detail_dx) {
+                        // Each texel from its own x, never by stepping from the span's start:
+                        // the start moves with the clip, and a re-stitch clipped to a dirty
+                        // rect must round exactly as the full stitch does.
+                        const glm::vec3 row = s.origin + y * s.dy;
+                        const glm::vec2 drow = s.detail_origin + y * s.detail_dy;
+                        for (int k = 0; k < n; ++k, ++idx, x += 1.0f) {
                             if (is_written(scratch[idx])) continue;
+                            const glm::vec3 p = row + x * s.dx;
+                            const glm::vec2 dp = drow + x * s.detail_dx;
                             scratch[idx] = kDecided;
                             count +=
                                 shade(s, bilinear_only, idx, p, dp, x, y, false, 0.0f, 0.0f, 0.0f)

@@ -1,0 +1,233 @@
+#include "editor/document.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "texstitch/io/files.h"
+
+namespace fs = std::filesystem;
+
+namespace texstitch::editor {
+
+namespace {
+
+std::string absolute_dir_of(const std::string& path) {
+    std::error_code ec;
+    fs::path p = fs::absolute(path, ec);
+    if (ec) p = fs::path(path);
+    return p.lexically_normal().parent_path().string();
+}
+
+std::string decode(const io::ModelImage& mi, Image* out) {
+    io::ImageFileInfo info;
+    if (!mi.path.empty()) return io::read_image(mi.path, out, &info);
+    return io::read_image(mi.embedded, mi.name, out, &info);
+}
+
+}  // namespace
+
+std::string unique_stitch_name(const io::Project& project, const std::string& name) {
+    auto taken = [&](const std::string& n) {
+        for (const io::ProjectStitch& s : project.stitches)
+            if (s.name == n) return true;
+        return false;
+    };
+    if (!taken(name)) return name;
+    for (int i = 2;; ++i) {
+        const std::string n = name + " " + std::to_string(i);
+        if (!taken(n)) return n;
+    }
+}
+
+std::string Document::open(const std::string& path, std::vector<std::string>* warnings) {
+    io::Project project;
+    std::string project_path;
+    std::vector<std::string> found;
+    if (io::lower_extension(path) == ".json") {
+        std::string err = io::load_project(path, &project, &found);
+        if (!err.empty()) return err;
+        project.directory = absolute_dir_of(path);
+        std::error_code ec;
+        project_path = fs::absolute(path, ec).lexically_normal().string();
+    } else {
+        project.directory = absolute_dir_of(path);
+        project.model = io::file_name(path);
+    }
+    auto model = std::make_unique<io::Model>();
+    std::string err = io::load_model(io::resolve_path(project, project.model), model.get());
+    if (!err.empty()) return err;
+    found.insert(found.end(), model->warnings.begin(), model->warnings.end());
+    std::vector<Image> sources(model->images.size());
+    for (std::size_t i = 0; i < model->images.size(); ++i) {
+        if (!model->images[i].used) continue;
+        err = decode(model->images[i], &sources[i]);
+        if (!err.empty()) return io::file_name(path) + ": texture " + err;
+        const ImageSize declared = model->scene.image_sizes[i];
+        if (sources[i].width != declared.width || sources[i].height != declared.height)
+            return io::file_name(path) + ": texture " + model->images[i].name +
+                   " decodes to a different size than its header says";
+    }
+    // Everything read: replace the document.
+    preview_.reset();
+    stitcher_ = std::make_unique<Stitcher>(model->scene);
+    model_ = std::move(model);
+    preview_ = std::make_unique<LivePreview>(*stitcher_, std::move(sources));
+    history_ = std::make_unique<History<io::Project>>(project);
+    project_path_ = project_path;
+    saved_json_ = project_path.empty() ? std::string() : io::project_to_json(project);
+    details_.clear();
+    report_ = {};
+    report_stitches_.clear();
+    stitch_errors_.clear();
+    ++revision_;
+    previewed_revision_ = 0;
+    if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
+    return {};
+}
+
+std::string Document::title() const {
+    if (!loaded()) return "texstitch";
+    if (!project_path_.empty()) return io::file_name(project_path_);
+    return io::file_name(model_->path) + " (unsaved project)";
+}
+
+bool Document::modified() const {
+    if (!loaded()) return false;
+    if (project_path_.empty()) return !project().stitches.empty();
+    return io::project_to_json(project()) != saved_json_;
+}
+
+void Document::edit(io::Project next, bool new_step) {
+    if (!history_) return;
+    if (new_step)
+        history_->push(std::move(next));
+    else
+        history_->amend(std::move(next));
+    ++revision_;
+}
+
+bool Document::undo() {
+    if (!history_ || !history_->undo()) return false;
+    ++revision_;
+    return true;
+}
+
+bool Document::redo() {
+    if (!history_ || !history_->redo()) return false;
+    ++revision_;
+    return true;
+}
+
+const LoadedDetail& Document::detail_of(const io::ProjectStitch& stitch) {
+    const std::string path = io::resolve_path(project(), stitch.detail);
+    auto it = details_.find(path);
+    if (it == details_.end()) {
+        auto d = std::make_unique<LoadedDetail>();
+        d->path = path;
+        io::ImageFileInfo info;
+        d->error = io::read_image(path, &d->image, &info);
+        it = details_.emplace(path, std::move(d)).first;
+    }
+    LoadedDetail& d = *it->second;
+    if (d.error.empty()) {
+        const bool colour = is_colour_channel(stitch.options.target);
+        bool& ready = colour ? d.colour_ready : d.data_ready;
+        if (!ready) {
+            const std::string e = prepare_detail(d.image, colour, colour ? &d.colour : &d.data);
+            if (!e.empty()) d.error = path + ": " + e;
+            ready = true;
+        }
+    }
+    return d;
+}
+
+std::string Document::add_stitch(const std::string& image_path, const Box& box, int* index) {
+    if (!loaded()) return "open a model first";
+    io::Project next = project();
+    io::ProjectStitch s;
+    std::error_code ec;
+    const std::string absolute = fs::absolute(image_path, ec).lexically_normal().string();
+    s.detail = io::relative_path(next.directory, absolute);
+    s.name = unique_stitch_name(next, fs::path(image_path).stem().string());
+    s.box = box;
+    const LoadedDetail& d = detail_of(s);
+    if (!d.error.empty()) return d.error;
+    next.stitches.push_back(s);
+    edit(std::move(next), true);
+    if (index) *index = static_cast<int>(project().stitches.size()) - 1;
+    return {};
+}
+
+bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
+    if (!loaded() || previewed_revision_ == revision_) return false;
+    previewed_revision_ = revision_;
+    const io::Project& p = project();
+    std::vector<StitchLayer> layers;
+    report_stitches_.clear();
+    stitch_errors_.clear();
+    for (std::size_t i = 0; i < p.stitches.size(); ++i) {
+        const io::ProjectStitch& s = p.stitches[i];
+        if (!s.visible) continue;
+        const LoadedDetail& d = detail_of(s);
+        if (!d.error.empty()) {
+            stitch_errors_[static_cast<int>(i)] = d.error;
+            continue;
+        }
+        const std::string bad = validate_layer(s.box, s.options);
+        if (!bad.empty()) {
+            stitch_errors_[static_cast<int>(i)] = bad;
+            continue;
+        }
+        StitchLayer layer;
+        layer.detail = is_colour_channel(s.options.target) ? &d.colour : &d.data;
+        layer.box = s.box;
+        layer.options = s.options;
+        layers.push_back(layer);
+        report_stitches_.push_back(static_cast<int>(i));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    report_ = preview_->update(layers, dirty);
+    last_stitch_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return true;
+}
+
+std::string Document::save(const std::string& path) {
+    if (!loaded()) return "nothing to save";
+    io::Project p = project();
+    std::error_code ec;
+    const std::string absolute = fs::absolute(path, ec).lexically_normal().string();
+    const std::string dir = fs::path(absolute).parent_path().string();
+    if (dir != p.directory) {
+        // Keep every path pointing at the same file from the new folder.
+        p.model = io::relative_path(dir, io::resolve_path(p, p.model));
+        for (io::ProjectStitch& s : p.stitches)
+            s.detail = io::relative_path(dir, io::resolve_path(p, s.detail));
+        p.directory = dir;
+    }
+    const std::string err = io::save_project(absolute, p);
+    if (!err.empty()) return err;
+    const bool moved = p.directory != project().directory;
+    if (moved) history_->amend(p);  // same files, new relative paths: not an undo step
+    project_path_ = absolute;
+    saved_json_ = io::project_to_json(p);
+    return {};
+}
+
+std::string Document::export_textures(const std::string& out_dir, bool allow_source_dir,
+                                      app::ExitCode* code, std::vector<std::string>* written) {
+    if (!loaded()) {
+        *code = app::kExitUsage;
+        return "nothing to export";
+    }
+    app::BakeOptions options;
+    options.out_dir = out_dir;
+    options.allow_source_dir = allow_source_dir;
+    app::BakeResult result;
+    const std::string err = app::bake(project(), options, &result, code);
+    if (written)
+        for (const app::BakeOutput& o : result.outputs) written->push_back(o.path);
+    return err;
+}
+
+}  // namespace texstitch::editor

@@ -1,0 +1,109 @@
+// texstitch editor: the open document, GL-free. It holds the model, its decoded textures, the
+// project (the stack of stitches) with its undo history, the details, and the live preview that
+// re-stitches incrementally after every edit. The editor's window shows what this holds; the
+// tests drive it directly too.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bake.h"
+#include "editor/history.h"
+#include "texstitch/io/image_io.h"
+#include "texstitch/io/model.h"
+#include "texstitch/io/project.h"
+#include "texstitch/live_preview.h"
+#include "texstitch/stitch.h"
+
+namespace texstitch::editor {
+
+// A detail image as the editor holds it: decoded once, prepared for colour and data targets on
+// demand.
+struct LoadedDetail {
+    std::string path;  // absolute
+    Image image;
+    DetailPyramid colour, data;
+    bool colour_ready = false, data_ready = false;
+    std::string error;  // why it could not be read ("" when fine)
+};
+
+class Document {
+  public:
+    Document() = default;
+    Document(const Document&) = delete;
+    Document& operator=(const Document&) = delete;
+
+    // Opens a model (.gltf, .glb, .obj) as a new untitled project, or a project (.json). On error
+    // the document is left as it was and the one-line error is returned. `warnings` receives the
+    // loader's and the project's warnings.
+    std::string open(const std::string& path, std::vector<std::string>* warnings);
+    bool loaded() const { return model_ != nullptr; }
+
+    const io::Model& model() const { return *model_; }
+    const Scene& scene() const { return model_->scene; }
+    const io::Project& project() const { return history_->current(); }
+    const std::string& project_path() const { return project_path_; }  // "" until saved
+    std::string title() const;  // "tattoo.json" or "CesiumMan.gltf (unsaved project)"
+    bool modified() const;      // the project differs from the last one saved or opened
+
+    // Every change to the project goes through edit(): a new undo step, or (new_step = false)
+    // an amendment of the current one, as the many updates of one drag are.
+    void edit(io::Project next, bool new_step);
+    bool undo();
+    bool redo();
+    bool can_undo() const { return history_ && history_->can_undo(); }
+    bool can_redo() const { return history_ && history_->can_redo(); }
+    std::size_t undo_steps() const { return history_ ? history_->undo_steps() : 0; }
+    // Incremented by every edit, undo and redo.
+    std::uint64_t revision() const { return revision_; }
+
+    // The detail a stitch uses (loaded on first use; check ->error).
+    const LoadedDetail& detail_of(const io::ProjectStitch& stitch);
+    // Adds a stitch on top of the stack showing `image_path` in `box`, as a new undo step.
+    // Returns "" or the image's error (nothing is added then).
+    std::string add_stitch(const std::string& image_path, const Box& box, int* index);
+
+    // Re-stitches what changed since the last call (nothing when nothing did). `dirty`
+    // receives the texel rects of the images that changed, for upload. Returns true if it ran.
+    bool update_preview(std::vector<std::pair<int, Rect>>* dirty);
+    const std::vector<Image>& preview_images() const { return preview_->images(); }
+    const std::vector<Image>& source_images() const { return preview_->sources(); }
+    // The latest report, and which stitch of the project each of its entries belongs to.
+    const StackReport& report() const { return report_; }
+    const std::vector<int>& report_stitches() const { return report_stitches_; }
+    // Errors of stitches that could not be previewed (detail unreadable, bad box), per stitch.
+    const std::map<int, std::string>& stitch_errors() const { return stitch_errors_; }
+    double last_stitch_ms() const { return last_stitch_ms_; }
+
+    // Writes the project (atomically). Saving under a new path rewrites its relative paths.
+    std::string save(const std::string& path);
+    // Bakes the current project into `out_dir` with the same pipeline as `texstitch bake`, so
+    // the files are byte-for-byte what the command line writes for the saved project.
+    std::string export_textures(const std::string& out_dir, bool allow_source_dir,
+                                app::ExitCode* code, std::vector<std::string>* written);
+
+    Stitcher& stitcher() { return *stitcher_; }
+
+  private:
+    std::unique_ptr<io::Model> model_;
+    std::unique_ptr<History<io::Project>> history_;
+    std::unique_ptr<Stitcher> stitcher_;
+    std::unique_ptr<LivePreview> preview_;
+    std::map<std::string, std::unique_ptr<LoadedDetail>> details_;
+    std::string project_path_;
+    std::string saved_json_;
+    std::uint64_t revision_ = 1, previewed_revision_ = 0;
+    StackReport report_;
+    std::vector<int> report_stitches_;
+    std::map<int, std::string> stitch_errors_;
+    double last_stitch_ms_ = 0.0;
+};
+
+// "name", or "name 2", "name 3", ... whichever no stitch of `project` uses yet.
+std::string unique_stitch_name(const io::Project& project, const std::string& name);
+
+}  // namespace texstitch::editor

@@ -1,0 +1,132 @@
+// texstitch editor: the window's contents. Menu bar, the layers and stitch panels on the left,
+// the 3D viewport in the middle (model, texture cubes, gizmo, navigation, surface drag and
+// camera-follow), the texture view, warnings and log on the right, and a status bar.
+//
+// The Editor draws into whatever GL context is current and reads its input from Dear ImGui's IO:
+// the GLFW host (main.cpp) fills it from the window, the offscreen tests fill it by hand, so the
+// tests drive exactly the code the artist's clicks do. Keys follow GLFW's codes (letters are
+// their upper-case ASCII), which is what ImGui's GLFW backend feeds in.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "editor/document.h"
+#include "editor/gizmo.h"
+#include "texstitch/engine/renderer.h"
+
+struct ImGuiIO;
+
+namespace texstitch::editor {
+
+struct LogEntry {
+    enum class Level { Info, Warning, Error };
+    Level level = Level::Info;
+    std::string text;
+};
+
+// Timings of the latest frame, in milliseconds.
+struct FrameStats {
+    double frame_ms = 0.0;   // the whole frame: UI, stitch, upload and GL drawing (with glFinish)
+    double stitch_ms = 0.0;  // the incremental re-stitch, when one ran
+    double upload_ms = 0.0;  // texel conversion and glTexSubImage2D of the changed rects
+    bool restitched = false;
+};
+
+class Editor {
+  public:
+    // Needs a current OpenGL 3.3+ core context. Creates the Dear ImGui context and its OpenGL3
+    // renderer; the host adds its platform backend afterwards (or fills ImGuiIO itself).
+    Editor();
+    ~Editor();
+    Editor(const Editor&) = delete;
+    Editor& operator=(const Editor&) = delete;
+
+    // Shaders and fonts. Returns "" or the reason the editor cannot draw.
+    std::string init();
+
+    // Opens a model or project; errors go to the status bar and the log, the current document
+    // stays. Returns "" or the error.
+    std::string open(const std::string& path);
+    // Files dropped on the window: a model or project opens, an image becomes a new stitch at
+    // the centre of the view.
+    void drop_files(const std::vector<std::string>& paths);
+
+    // Builds and draws one frame into the current framebuffer (bound by the host), from the
+    // input the host put into ImGuiIO.
+    void frame();
+
+    // The window's close button: asks about unsaved changes first.
+    void request_quit();
+    bool quit_confirmed() const { return quit_confirmed_; }
+    std::string window_title() const;
+
+    // GLFW's key codes for the named keys ImGui needs (the same the GLFW backend sets).
+    static void set_default_key_map(ImGuiIO& io);
+
+    // State, for the host, the tests and the benchmarks.
+    Document& document() { return document_; }
+    engine::OrbitCamera& camera() { return camera_; }
+    engine::ViewSettings& view_settings() { return view_; }
+    engine::Renderer& renderer() { return *renderer_; }
+    int selected() const { return selected_; }
+    void select(int stitch);
+    GizmoMode gizmo_mode() const { return gizmo_mode_; }
+    bool following_camera() const { return following_; }
+    // The viewport in window pixels (y down): x, y, width, height.
+    engine::Viewport viewport() const { return viewport_; }
+    GizmoView gizmo_view() const;
+    const FrameStats& stats() const { return stats_; }
+    const std::vector<LogEntry>& log() const { return log_; }
+    const std::string& status() const { return status_; }
+    // Fits the camera to the model (the F key).
+    void frame_model();
+
+  private:
+    struct Ui;
+    void info(const std::string& text);
+    void warn(const std::string& text);
+    void error(const std::string& text);
+    void commit(io::Project next, unsigned gesture);
+    void menu_bar();
+    void layers_panel();
+    void stitch_panel();
+    void texture_panel();
+    void warnings_panel();
+    void log_panel();
+    void status_bar();
+    void viewport_window();
+    void modals();
+    void shortcuts();
+    void update_follow();
+    void start_follow();
+    void end_follow(bool keep);
+    void add_stitch_at_view_centre(const std::string& image);
+    void upload_preview();
+    void refresh_highlight();
+    void do_open(const std::string& path);
+    void do_save(const std::string& path);
+    void do_export(const std::string& folder, bool allow_source_dir);
+    void delete_selected();
+    void duplicate_selected();
+    void move_selected(int by);
+    int detail_texture(const io::ProjectStitch& stitch);
+
+    Document document_;
+    std::unique_ptr<engine::Renderer> renderer_;
+    std::unique_ptr<Ui> ui_;
+    engine::OrbitCamera camera_;
+    engine::ViewSettings view_;
+    engine::Viewport viewport_;
+    GizmoMode gizmo_mode_ = GizmoMode::Translate;
+    int selected_ = -1;
+    bool following_ = false;
+    bool quit_confirmed_ = false;
+    unsigned active_gesture_ = 0;
+    std::vector<LogEntry> log_;
+    std::string status_;
+    FrameStats stats_;
+};
+
+}  // namespace texstitch::editor
