@@ -34,6 +34,15 @@ target_link_libraries(test_cli PRIVATE texstitch::io nlohmann_json::nlohmann_jso
 add_dependencies(test_cli texstitch)
 gtest_discover_tests(test_cli PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
+# The editor rendered offscreen by the executable itself (EGL + the GL driver): label gl, since
+# the driver is not built with the sanitizers.
+add_executable(test_screenshot e2e/test_screenshot.cpp)
+target_compile_definitions(test_screenshot PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}" TEXSTITCH_EXE="$<TARGET_FILE:texstitch>")
+target_include_directories(test_screenshot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_screenshot PRIVATE texstitch::io GTest::gtest_main texstitch_warnings)
+add_dependencies(test_screenshot texstitch)
+gtest_discover_tests(test_screenshot PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+
 # Engine tests draw into an OSMesa context; they link Mesa's libOSMesa as their GL provider.
 find_library(OSMESA_LIBRARY OSMesa)
 if(OSMESA_LIBRARY)

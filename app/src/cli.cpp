@@ -20,6 +20,8 @@ std::string usage_text() {
 
 usage:
   texstitch [MODEL | PROJECT.json]        open the editor
+  texstitch --screenshot OUT.png [--size WxH] [--view YAW,PITCH] [--select N] [MODEL | PROJECT]
+                                          render the editor offscreen (no display needed)
   texstitch bake PROJECT.json -o OUT_DIR  bake a project's stitches
   texstitch info MODEL [--json]           bounds, meshes and textures of a model
   texstitch bake --model M --detail D --center x,y,z --size w,h,d -o OUT_DIR

@@ -12,6 +12,7 @@ struct ScreenshotOptions {
     int width = 1600, height = 1000;
     float yaw_degrees = 0.0f, pitch_degrees = 9.0f;  // the view of the model
     bool has_view = false;
+    int select = -1;  // stitch to select (0-based), -1: the editor's default (the top one)
 };
 
 // Runs the editor in a window until the artist quits. Returns the process exit code.

@@ -128,6 +128,7 @@ int run_screenshot(const ScreenshotOptions& options) {
             editor.camera().pitch = glm::radians(options.pitch_degrees);
             editor.frame_model();
         }
+        if (options.select >= 0) editor.select(options.select);
         for (int i = 0; i < 3; ++i) {
             glBindFramebuffer(GL_FRAMEBUFFER, fbo);
             editor.frame();

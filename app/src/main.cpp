@@ -63,6 +63,12 @@ int main(int argc, char** argv) {
                 return kExitUsage;
             }
             shot.has_view = true;
+        } else if (a == "--select") {
+            const std::string* v = value("a stitch number (0-based)");
+            if (!v || std::sscanf(v->c_str(), "%d", &shot.select) != 1 || shot.select < 0) {
+                std::fprintf(stderr, "texstitch: --select needs a stitch number (0-based)\n");
+                return kExitUsage;
+            }
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "texstitch: unknown option %s (see texstitch --help)\n", a.c_str());
             return kExitUsage;

@@ -56,6 +56,20 @@ std::vector<std::uint8_t> to_display_rgba8(const Image& img, const Rect& r, bool
     const int n = img.channels;
     const bool encode = !as_data && img.encoding == Encoding::Linear;
     std::size_t o = 0;
+    if (img.type == PixelType::U8 && !encode && n >= 3) {
+        // The common case (8-bit RGB or RGBA, stored as displayed): copy the bytes.
+        for (int y = r.y0; y < r.y1; ++y) {
+            const std::uint8_t* src =
+                img.pixels.data() + (static_cast<std::size_t>(y) * img.width + r.x0) * n;
+            for (int x = r.x0; x < r.x1; ++x, src += n, o += 4) {
+                out[o] = src[0];
+                out[o + 1] = src[1];
+                out[o + 2] = src[2];
+                out[o + 3] = n == 4 ? src[3] : 255;
+            }
+        }
+        return out;
+    }
     for (int y = r.y0; y < r.y1; ++y) {
         for (int x = r.x0; x < r.x1; ++x) {
             const std::size_t i =

@@ -115,8 +115,10 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
             const std::vector<std::uint8_t>& coverage = stitcher_.coverage(image);
             const std::size_t px = pixel_bytes(img);
             for (int y = grown.y0; y < grown.y1; ++y) {
+                const bool inner_row = y >= r.y0 && y < r.y1;
                 for (int x = grown.x0; x < grown.x1; ++x) {
-                    if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) continue;
+                    if (inner_row && x == r.x0) x = r.x1;  // the rect itself is restored already
+                    if (x >= grown.x1) break;
                     const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
                     if (coverage[i] != 0) continue;
                     std::memcpy(img.pixels.data() + i * px, src.pixels.data() + i * px, px);
