@@ -291,6 +291,37 @@ TEST_F(EditorWindow, camera_follow_moves_the_cube_with_the_orbit_until_dropped) 
     EXPECT_EQ(box(0).rotation, dropped.rotation);
 }
 
+TEST_F(EditorWindow, navigation_pans_orbits_zooms_and_frames_without_touching_the_project) {
+    open_sample();
+    const std::string project = io::project_to_json(editor_->document().project());
+    const engine::Viewport v = editor_->viewport();
+    const glm::vec2 c(static_cast<float>(v.x) + 100.0f, static_cast<float>(v.y) + 100.0f);
+    const engine::OrbitCamera start = editor_->camera();
+    // Shift + middle drag pans: the target moves, the direction does not.
+    ImGui::GetIO().KeyShift = true;
+    drag(c, c + glm::vec2(50.0f, 0.0f), ImGuiMouseButton_Middle);
+    ImGui::GetIO().KeyShift = false;
+    EXPECT_GT(glm::length(editor_->camera().target - start.target), 1e-3f);
+    EXPECT_EQ(editor_->camera().yaw, start.yaw);
+    // Dragging right moves the scene right: the target went left of the view.
+    const glm::vec3 right = glm::normalize(glm::cross(start.forward(), glm::vec3(0, 1, 0)));
+    EXPECT_LT(glm::dot(editor_->camera().target - start.target, right), 0.0f);
+    // Alt + left drag orbits; the wheel zooms; F frames the model again.
+    ImGui::GetIO().KeyAlt = true;
+    drag(c, c + glm::vec2(0.0f, 40.0f), ImGuiMouseButton_Left);
+    ImGui::GetIO().KeyAlt = false;
+    EXPECT_NE(editor_->camera().pitch, start.pitch);
+    const float distance = editor_->camera().distance;
+    ImGui::GetIO().MouseWheel = 1.0f;
+    move(c);
+    ImGui::GetIO().MouseWheel = 0.0f;
+    EXPECT_LT(editor_->camera().distance, distance);
+    key('F');
+    EXPECT_NEAR(glm::length(editor_->camera().target - start.target), 0.0f, 1e-5f);
+    EXPECT_EQ(io::project_to_json(editor_->document().project()), project);
+    EXPECT_FALSE(editor_->document().can_undo());
+}
+
 TEST_F(EditorWindow, undo_and_redo_restore_the_project_from_the_keyboard) {
     open_sample();
     editor_->select(0);
