@@ -415,10 +415,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                         rect_intersection(stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]),
                                                         wrap_t_of(ch.wrap[f.triangle])),
                                           limit);
-                    // A face clipped away entirely is kept (with empty bounds, so it stamps
-                    // nothing): which edges are open must not depend on the clip, or a
-                    // re-stitch clipped to a dirty rect would stamp border texels differently
-                    // from the full stitch.
+                    if (s.bounds.empty()) continue;
                     for (int k = 0; k < 3; ++k) {
                         s.box[k] = f.box[k];
                         s.normal[k] =
