@@ -65,6 +65,7 @@ else()
   message(WARNING "libOSMesa not found: the GL tests (label gl) are not built")
 endif()
 
-add_executable(test_editor editor/test_placement.cpp)
+add_executable(test_editor editor/test_placement.cpp editor/test_document.cpp)
+target_compile_definitions(test_editor PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(test_editor PRIVATE texstitch_editor_core texstitch_test_support GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_editor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
