@@ -11,16 +11,6 @@ namespace texstitch::app {
 
 namespace {
 
-struct LoadedImage {
-    Image pixels;
-    io::ImageFileInfo info;
-};
-
-std::string decode_model_image(const io::ModelImage& mi, LoadedImage* out) {
-    if (!mi.path.empty()) return io::read_image(mi.path, &out->pixels, &out->info);
-    return io::read_image(mi.embedded, mi.name, &out->pixels, &out->info);
-}
-
 std::string canonical_dir(const std::string& p) {
     std::error_code ec;
     const fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
@@ -76,18 +66,10 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
     for (const StitchLayer& layer : layers) {
         for (const auto& [image, rect] : stitcher.plan(layer)) {
             if (loaded[static_cast<std::size_t>(image)]) continue;
-            LoadedImage li;
-            err = decode_model_image(model.images[static_cast<std::size_t>(image)], &li);
-            if (!err.empty()) return io::file_name(model_path) + ": texture " + err;
-            const ImageSize declared = model.scene.image_sizes[static_cast<std::size_t>(image)];
-            if (li.pixels.width != declared.width || li.pixels.height != declared.height) {
-                return io::file_name(model_path) + ": texture " +
-                       model.images[static_cast<std::size_t>(image)].name +
-                       " decodes to a different size than its header says";
-            }
-            images[static_cast<std::size_t>(image)] = std::move(li.pixels);
-            infos[static_cast<std::size_t>(image)] = li.info;
-            loaded[static_cast<std::size_t>(image)] = true;
+            const std::size_t i = static_cast<std::size_t>(image);
+            err = io::read_model_image(model, i, &images[i], &infos[i]);
+            if (!err.empty()) return err;
+            loaded[i] = true;
         }
     }
 

@@ -79,6 +79,51 @@ class EglContext {
     std::string error_;
 };
 
+// Runs the editor into the bound framebuffer `fbo` and writes what it shows.
+int draw_and_write(const ScreenshotOptions& options, GLuint fbo) {
+    editor::Editor editor;
+    const std::string err = editor.init();
+    if (!err.empty()) {
+        std::fprintf(stderr, "texstitch: --screenshot: %s\n", err.c_str());
+        return kExitWriteFailed;
+    }
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(options.width), static_cast<float>(options.height));
+    io.DeltaTime = 1.0f / 60.0f;
+    io.MousePos = ImVec2(-1.0f, -1.0f);
+    editor.frame();  // lays the panels out, so the viewport's size is known
+    if (!options.input.empty()) {
+        const std::string e = editor.open(options.input);
+        if (!e.empty()) {
+            std::fprintf(stderr, "texstitch: %s\n", e.c_str());
+            return kExitBadInput;  // nothing written for a file that would not open
+        }
+    }
+    if (options.has_view && editor.document().loaded()) {
+        editor.camera().yaw = glm::radians(options.yaw_degrees);
+        editor.camera().pitch = glm::radians(options.pitch_degrees);
+        editor.frame_model();
+    }
+    if (options.select >= 0) editor.select(options.select);
+    for (int i = 0; i < 3; ++i) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        editor.frame();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const Image shot = engine::read_framebuffer(options.width, options.height);
+    io::ImageFileInfo like;
+    like.format = "png";
+    like.extension = ".png";
+    like.file_type = "uint8";
+    like.colour_space = "sRGB";
+    const std::string w = io::write_image_atomic(options.out, shot, like);
+    if (!w.empty()) {
+        std::fprintf(stderr, "texstitch: %s\n", w.c_str());
+        return kExitWriteFailed;
+    }
+    return kExitOk;
+}
+
 }  // namespace
 
 int run_screenshot(const ScreenshotOptions& options) {
@@ -98,54 +143,11 @@ int run_screenshot(const ScreenshotOptions& options) {
     glBindRenderbuffer(GL_RENDERBUFFER, depth);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, options.width, options.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (!complete)
         std::fprintf(stderr, "texstitch: --screenshot: cannot make a %dx%d framebuffer\n",
                      options.width, options.height);
-        return kExitWriteFailed;
-    }
-    int code = kExitOk;
-    {
-        editor::Editor editor;
-        const std::string err = editor.init();
-        if (!err.empty()) {
-            std::fprintf(stderr, "texstitch: --screenshot: %s\n", err.c_str());
-            return kExitWriteFailed;
-        }
-        ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(static_cast<float>(options.width), static_cast<float>(options.height));
-        io.DeltaTime = 1.0f / 60.0f;
-        io.MousePos = ImVec2(-1.0f, -1.0f);
-        editor.frame();  // lays the panels out, so the viewport's size is known
-        if (!options.input.empty()) {
-            const std::string e = editor.open(options.input);
-            if (!e.empty()) {
-                std::fprintf(stderr, "texstitch: %s\n", e.c_str());
-                return kExitBadInput;  // nothing written for a file that would not open
-            }
-        }
-        if (options.has_view && editor.document().loaded()) {
-            editor.camera().yaw = glm::radians(options.yaw_degrees);
-            editor.camera().pitch = glm::radians(options.pitch_degrees);
-            editor.frame_model();
-        }
-        if (options.select >= 0) editor.select(options.select);
-        for (int i = 0; i < 3; ++i) {
-            glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-            editor.frame();
-        }
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-        const Image shot = engine::read_framebuffer(options.width, options.height);
-        io::ImageFileInfo like;
-        like.format = "png";
-        like.extension = ".png";
-        like.file_type = "uint8";
-        like.colour_space = "sRGB";
-        const std::string w = io::write_image_atomic(options.out, shot, like);
-        if (!w.empty()) {
-            std::fprintf(stderr, "texstitch: %s\n", w.c_str());
-            code = kExitWriteFailed;
-        }
-    }
+    const int code = complete ? draw_and_write(options, fbo) : kExitWriteFailed;
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &colour);
     glDeleteRenderbuffers(1, &depth);

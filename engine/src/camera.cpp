@@ -25,6 +25,10 @@ glm::mat4 OrbitCamera::projection() const {
     return glm::perspective(fov_y, aspect, near_plane, distance * 100.0f);
 }
 
+float OrbitCamera::view_height(float depth) const {
+    return 2.0f * depth * std::tan(0.5f * fov_y);
+}
+
 void OrbitCamera::orbit(float d_yaw, float d_pitch) {
     yaw += d_yaw;
     const float limit = glm::radians(89.0f);
@@ -35,8 +39,7 @@ void OrbitCamera::pan(float dx, float dy) {
     const glm::vec3 f = forward();
     const glm::vec3 right = glm::normalize(glm::cross(f, glm::vec3(0.0f, 1.0f, 0.0f)));
     const glm::vec3 up = glm::cross(right, f);
-    const float height = 2.0f * distance * std::tan(fov_y * 0.5f);
-    target += (right * dx + up * dy) * height;
+    target += (right * dx + up * dy) * view_height();
 }
 
 void OrbitCamera::zoom(float factor) {

@@ -722,12 +722,21 @@ glm::vec3 Renderer::bounds_max() const {
     return impl_->hi;
 }
 
-Image read_texture(unsigned texture, int width, int height) {
+namespace {
+
+Image rgba8_image(int width, int height) {
     Image img;
     img.width = width;
     img.height = height;
     img.channels = 4;
     img.pixels.resize(static_cast<std::size_t>(width) * height * 4);
+    return img;
+}
+
+}  // namespace
+
+Image read_texture(unsigned texture, int width, int height) {
+    Image img = rgba8_image(width, height);
     glBindTexture(GL_TEXTURE_2D, texture);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
@@ -735,11 +744,7 @@ Image read_texture(unsigned texture, int width, int height) {
 }
 
 Image read_framebuffer(int width, int height) {
-    Image img;
-    img.width = width;
-    img.height = height;
-    img.channels = 4;
-    img.pixels.resize(static_cast<std::size_t>(width) * height * 4);
+    Image img = rgba8_image(width, height);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
     // GL's row 0 is the bottom; images keep the top first.

@@ -73,4 +73,17 @@ std::string load_model(const std::string& path, Model* out, const LoadLimits& li
     return path + ": not a model texstitch reads (use .gltf, .glb or .obj)";
 }
 
+std::string read_model_image(const Model& model, std::size_t index, Image* out,
+                             ImageFileInfo* info) {
+    const ModelImage& mi = model.images[index];
+    const std::string err = mi.path.empty() ? read_image(mi.embedded, mi.name, out, info)
+                                            : read_image(mi.path, out, info);
+    if (!err.empty()) return file_name(model.path) + ": texture " + err;
+    const ImageSize declared = model.scene.image_sizes[index];
+    if (out->width != declared.width || out->height != declared.height)
+        return file_name(model.path) + ": texture " + mi.name +
+               " decodes to a different size than its header says";
+    return {};
+}
+
 }  // namespace texstitch::io

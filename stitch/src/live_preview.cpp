@@ -11,8 +11,7 @@ namespace {
 
 bool same_layer(const StitchLayer& a, const StitchLayer& b) {
     const StitchOptions &x = a.options, &y = b.options;
-    return a.detail == b.detail && a.box.center == b.box.center &&
-           a.box.rotation == b.box.rotation && a.box.size == b.box.size && x.target == y.target &&
+    return a.detail == b.detail && a.box == b.box && x.target == y.target &&
            x.opacity == y.opacity && x.blend == y.blend && x.facing == y.facing &&
            x.occlusion == y.occlusion && x.angle_fade_start == y.angle_fade_start &&
            x.angle_fade_end == y.angle_fade_end && x.depth_fade == y.depth_fade &&

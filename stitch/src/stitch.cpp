@@ -107,8 +107,7 @@ Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
 
 const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box,
                                                               const BoxFrame& frame) {
-    const bool same = selection_valid && box.center == selection_box.center &&
-                      box.rotation == selection_box.rotation && box.size == selection_box.size;
+    const bool same = selection_valid && box == selection_box;
     if (!same) {
         selection = detail::select_faces(geo, frame, -1);
         selection_box = box;

@@ -92,6 +92,15 @@ class EditorWindow : public ::testing::Test {
         io.KeyCtrl = io.KeyShift = false;
         frame();
     }
+    // Drags the selected stitch's move handle for `axis` (0 X, 1 Y) by `by` pixels.
+    void drag_move_handle(int axis, glm::vec2 by) {
+        const auto g = editor::gizmo_geometry(editor::GizmoMode::Translate,
+                                              box(editor_->selected()), editor_->gizmo_view());
+        ASSERT_TRUE(g.has_value());
+        const glm::vec2 end = g->ends[static_cast<std::size_t>(axis)];
+        const glm::vec2 grab = g->centre + 0.7f * (end - g->centre);
+        drag(window(grab), window(grab + by), ImGuiMouseButton_Left);
+    }
     const Box& box(int i) const {
         return editor_->document().project().stitches[static_cast<std::size_t>(i)].box;
     }
@@ -328,10 +337,7 @@ TEST_F(EditorWindow, undo_and_redo_restore_the_project_from_the_keyboard) {
     frame();
     const std::string original = io::project_to_json(editor_->document().project());
     EXPECT_FALSE(editor_->document().modified());
-    const auto g = editor::gizmo_geometry(editor::GizmoMode::Translate, box(0), editor_->gizmo_view());
-    ASSERT_TRUE(g.has_value());
-    const glm::vec2 grab = g->centre + 0.7f * (g->ends[1] - g->centre);  // the Y handle
-    drag(window(grab), window(grab + glm::vec2(0.0f, -40.0f)), ImGuiMouseButton_Left);
+    drag_move_handle(1, glm::vec2(0.0f, -40.0f));
     const std::string moved = io::project_to_json(editor_->document().project());
     ASSERT_NE(moved, original);
     EXPECT_TRUE(editor_->document().modified());
@@ -353,10 +359,7 @@ TEST_F(EditorWindow, preview_texture_in_gl_equals_the_stitch_modules_output) {
     open_sample();
     editor_->select(0);
     frame();
-    const auto g = editor::gizmo_geometry(editor::GizmoMode::Translate, box(0), editor_->gizmo_view());
-    ASSERT_TRUE(g.has_value());
-    const glm::vec2 grab = g->centre + 0.7f * (g->ends[0] - g->centre);
-    drag(window(grab), window(grab + glm::vec2(25.0f, 0.0f)), ImGuiMouseButton_Left);
+    drag_move_handle(0, glm::vec2(25.0f, 0.0f));
 
     // A full stitch of the current project on the untouched sources, by the stitch module.
     editor::Document& doc = editor_->document();
@@ -443,10 +446,7 @@ TEST_F(EditorWindow, export_writes_what_bake_writes_and_save_round_trips) {
     open_sample();
     editor_->select(0);
     frame();
-    const auto g = editor::gizmo_geometry(editor::GizmoMode::Translate, box(0), editor_->gizmo_view());
-    ASSERT_TRUE(g.has_value());
-    const glm::vec2 grab = g->centre + 0.7f * (g->ends[0] - g->centre);
-    drag(window(grab), window(grab + glm::vec2(-15.0f, 0.0f)), ImGuiMouseButton_Left);
+    drag_move_handle(0, glm::vec2(-15.0f, 0.0f));
 
     test::TempDir tmp;
     // Save As elsewhere: relative paths are rewritten to reach the same files.

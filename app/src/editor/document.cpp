@@ -18,12 +18,6 @@ std::string absolute_dir_of(const std::string& path) {
     return p.lexically_normal().parent_path().string();
 }
 
-std::string decode(const io::ModelImage& mi, Image* out) {
-    io::ImageFileInfo info;
-    if (!mi.path.empty()) return io::read_image(mi.path, out, &info);
-    return io::read_image(mi.embedded, mi.name, out, &info);
-}
-
 }  // namespace
 
 std::string unique_stitch_name(const io::Project& project, const std::string& name) {
@@ -60,12 +54,9 @@ std::string Document::open(const std::string& path, std::vector<std::string>* wa
     std::vector<Image> sources(model->images.size());
     for (std::size_t i = 0; i < model->images.size(); ++i) {
         if (!model->images[i].used) continue;
-        err = decode(model->images[i], &sources[i]);
-        if (!err.empty()) return io::file_name(path) + ": texture " + err;
-        const ImageSize declared = model->scene.image_sizes[i];
-        if (sources[i].width != declared.width || sources[i].height != declared.height)
-            return io::file_name(path) + ": texture " + model->images[i].name +
-                   " decodes to a different size than its header says";
+        io::ImageFileInfo info;
+        err = io::read_model_image(*model, i, &sources[i], &info);
+        if (!err.empty()) return err;
     }
     // Everything read: replace the document.
     preview_.reset();

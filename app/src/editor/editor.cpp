@@ -73,6 +73,34 @@ std::string with_commas(std::size_t n) {
     return s;
 }
 
+struct Layout {
+    float menu = 0, status = 0, left = 0, right = 0, width = 0, height = 0;
+};
+
+// The menu bar on top, the status bar at the bottom, panels left and right, the viewport
+// between them. Computed once a frame, from the display size and the font.
+Layout compute_layout() {
+    const ImGuiIO& io = ImGui::GetIO();
+    Layout l;
+    l.width = io.DisplaySize.x;
+    l.height = io.DisplaySize.y;
+    l.menu = ImGui::GetFrameHeight();
+    l.status = ImGui::GetFrameHeight() + 4.0f;
+    l.left = std::clamp(l.width * 0.22f, 250.0f, 360.0f);
+    l.right = std::clamp(l.width * 0.24f, 260.0f, 420.0f);
+    if (l.left + l.right > l.width * 0.7f) {
+        const float s = l.width * 0.7f / (l.left + l.right);
+        l.left *= s;
+        l.right *= s;
+    }
+    // Whole pixels, so that the GL viewport and ImGui's mouse coordinates agree exactly.
+    l.menu = std::floor(l.menu);
+    l.status = std::floor(l.status);
+    l.left = std::floor(l.left);
+    l.right = std::floor(l.right);
+    return l;
+}
+
 }  // namespace
 
 // Interaction state that lives between frames.
@@ -111,16 +139,27 @@ struct Editor::Ui {
     float texture_zoom = 1.0f;
     glm::vec2 texture_centre{0.5f, 0.5f};
     bool texture_wire = true;
-    glm::vec2 tex_min{0.0f}, tex_max{1.0f};  // the uv rect the view shows
-    int tex_w = 0, tex_h = 0;
+    // What the texture view shows this frame, what its texture last got drawn with, and that
+    // texture's GL name: it is redrawn only when one of them differs or the texels changed.
+    struct TextureView {
+        int image = -1;
+        glm::vec2 uv_min{0.0f}, uv_max{1.0f};
+        int width = 0, height = 0;  // 0: the panel is too small to show it
+        bool wireframe = true;
+        bool operator==(const TextureView& o) const {
+            return image == o.image && uv_min == o.uv_min && uv_max == o.uv_max &&
+                   width == o.width && height == o.height && wireframe == o.wireframe;
+        }
+    };
+    TextureView texture_wanted, texture_drawn;
+    unsigned texture_name = 0;
     // Warnings: the one whose faces are highlighted (report index, warning index).
     int warn_stitch = -1, warn_index = -1;
     bool highlight_on = true;
     std::vector<FaceRef> highlighted;
-    std::uint64_t highlight_revision = 0;
     bool scroll_log = false;
     int background = 0;
-    std::uint64_t last_revision = 0;
+    Layout layout;  // this frame's
 };
 
 Editor::Editor() : renderer_(std::make_unique<engine::Renderer>()), ui_(std::make_unique<Ui>()) {
@@ -216,6 +255,7 @@ std::string Editor::open(const std::string& path) {
     for (auto& [p, id] : ui_->detail_ids) renderer_->remove_detail(id);
     ui_->detail_ids.clear();
     renderer_->set_scene(document_.scene(), document_.source_images());
+    ui_->texture_drawn = Ui::TextureView{};  // new textures: the texture view is redrawn
     ui_->highlighted.clear();
     renderer_->set_highlight({});
     ui_->texture_image = -1;
@@ -259,6 +299,16 @@ GizmoView Editor::gizmo_view() const {
     v.height = std::max(viewport_.height, 1);
     v.camera.aspect = static_cast<float>(v.width) / static_cast<float>(v.height);
     return v;
+}
+
+glm::vec2 Editor::view_centre() const {
+    return 0.5f * glm::vec2(static_cast<float>(viewport_.width), static_cast<float>(viewport_.height));
+}
+
+std::optional<SurfaceHit> Editor::surface_at(glm::vec2 viewport_px) const {
+    const GizmoView gv = gizmo_view();
+    return pick_surface(document_.scene(), ray_through_pixel(gv.camera, viewport_px.x,
+                                                             viewport_px.y, gv.width, gv.height));
 }
 
 void Editor::commit(io::Project next, unsigned gesture) {
@@ -413,11 +463,9 @@ void Editor::add_stitch_at_view_centre(const std::string& image) {
         header.height > 0 ? static_cast<float>(header.width) / static_cast<float>(header.height)
                           : 1.0f;
     const GizmoView gv = gizmo_view();
-    const Ray ray = ray_through_pixel(gv.camera, 0.5f * static_cast<float>(gv.width),
-                                      0.5f * static_cast<float>(gv.height), gv.width, gv.height);
-    const auto hit = pick_surface(document_.scene(), ray);
+    const auto hit = surface_at(view_centre());
     const float distance = hit ? hit->distance : camera_.distance;
-    const float view_height = 2.0f * distance * std::tan(0.5f * camera_.fov_y);
+    const float view_height = camera_.view_height(distance);
     Box box;
     box.size.y = 0.25f * view_height;
     box.size.x = box.size.y * aspect;
@@ -475,7 +523,7 @@ void Editor::start_follow() {
     following_ = true;
     ui_->before_follow = document_.project();
     const Box& box = document_.project().stitches[static_cast<std::size_t>(selected_)].box;
-    const float view_height = 2.0f * camera_.distance * std::tan(0.5f * camera_.fov_y);
+    const float view_height = camera_.view_height();
     ui_->follow_fraction = std::clamp(box.size.y / std::max(view_height, 1e-6f), 0.02f, 2.0f);
     ui_->follow_pushed = false;
     active_gesture_ = 0;
@@ -491,10 +539,8 @@ void Editor::update_follow() {
     const GizmoView gv = gizmo_view();
     Box next = follow_camera(box, gv.camera, ui_->follow_fraction);
     // Aim at the surface under the view's centre, when there is one.
-    const Ray ray = ray_through_pixel(gv.camera, 0.5f * static_cast<float>(gv.width),
-                                      0.5f * static_cast<float>(gv.height), gv.width, gv.height);
-    if (const auto hit = pick_surface(document_.scene(), ray)) next.center = hit->point;
-    if (next.center == box.center && next.rotation == box.rotation && next.size == box.size) return;
+    if (const auto hit = surface_at(view_centre())) next.center = hit->point;
+    if (next == box) return;
     box = next;
     if (active_gesture_ != 0xF0110Eu) ui_->follow_pushed = true;
     commit(std::move(p), 0xF0110Eu);
@@ -522,6 +568,7 @@ void Editor::frame() {
     if (io.DisplaySize.x <= 0.0f || io.DisplaySize.y <= 0.0f) return;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
+    ui_->layout = compute_layout();
     if (!ImGui::IsAnyItemActive() && ui_->drag == Ui::Drag::None && !following_)
         active_gesture_ = 0;
     stats_.restitched = false;
@@ -541,13 +588,17 @@ void Editor::frame() {
     shortcuts();
     update_follow();
 
-    // The live preview: re-stitch what this frame changed and show it in this frame (the
-    // texture view drawn during the layout is drawn again with the new texels).
+    // The live preview: re-stitch what this frame changed and show it in this frame, in the
+    // viewport and in the texture view (ImGui samples the view's texture when it renders).
     upload_preview();
     refresh_highlight();
-    if (stats_.restitched && document_.loaded() && ui_->tex_w > 0 && ui_->tex_h > 0)
-        renderer_->render_texture_view(ui_->texture_image, ui_->tex_min, ui_->tex_max, ui_->tex_w,
-                                       ui_->tex_h, ui_->texture_wire);
+    const Ui::TextureView& want = ui_->texture_wanted;
+    if (document_.loaded() && want.width > 0 &&
+        (stats_.restitched || !(want == ui_->texture_drawn) || ui_->texture_name == 0)) {
+        ui_->texture_name = renderer_->render_texture_view(want.image, want.uv_min, want.uv_max,
+                                                           want.width, want.height, want.wireframe);
+        ui_->texture_drawn = want;
+    }
     ImGui::Render();
 
     const int fb_w = static_cast<int>(io.DisplaySize.x * io.DisplayFramebufferScale.x);
@@ -583,35 +634,9 @@ void Editor::frame() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Layout: the menu bar on top, the status bar at the bottom, panels left and right.
+// Panels
 
 namespace {
-
-struct Layout {
-    float menu = 0, status = 0, left = 0, right = 0, width = 0, height = 0;
-};
-
-Layout layout() {
-    const ImGuiIO& io = ImGui::GetIO();
-    Layout l;
-    l.width = io.DisplaySize.x;
-    l.height = io.DisplaySize.y;
-    l.menu = ImGui::GetFrameHeight();
-    l.status = ImGui::GetFrameHeight() + 4.0f;
-    l.left = std::clamp(l.width * 0.22f, 250.0f, 360.0f);
-    l.right = std::clamp(l.width * 0.24f, 260.0f, 420.0f);
-    if (l.left + l.right > l.width * 0.7f) {
-        const float s = l.width * 0.7f / (l.left + l.right);
-        l.left *= s;
-        l.right *= s;
-    }
-    // Whole pixels, so that the GL viewport and ImGui's mouse coordinates agree exactly.
-    l.menu = std::floor(l.menu);
-    l.status = std::floor(l.status);
-    l.left = std::floor(l.left);
-    l.right = std::floor(l.right);
-    return l;
-}
 
 constexpr ImGuiWindowFlags kPanel =
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
@@ -703,7 +728,7 @@ void Editor::menu_bar() {
 }
 
 void Editor::layers_panel() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     const float h = std::floor((l.height - l.menu - l.status) * 0.34f);
     place(0, l.menu, l.left, h);
     ImGui::Begin("Layers", nullptr, kPanel);
@@ -760,7 +785,7 @@ void Editor::layers_panel() {
 }
 
 void Editor::stitch_panel() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     const float top = l.menu + std::floor((l.height - l.menu - l.status) * 0.34f);
     place(0, top, l.left, l.height - l.status - top);
     ImGui::Begin("Stitch", nullptr, kPanel);
@@ -885,13 +910,13 @@ void Editor::stitch_panel() {
 }
 
 void Editor::texture_panel() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     const float avail = l.height - l.menu - l.status;
     const float h = std::floor(avail * 0.5f);
     place(l.width - l.right, l.menu, l.right, h);
     ImGui::Begin("Texture", nullptr, kPanel);
     if (!document_.loaded()) {
-        ui_->tex_w = ui_->tex_h = 0;
+        ui_->texture_wanted = Ui::TextureView{};
         ImGui::End();
         return;
     }
@@ -956,17 +981,19 @@ void Editor::texture_panel() {
     }
     const ImVec2 size = ImGui::GetContentRegionAvail();
     const float fb = ImGui::GetIO().DisplayFramebufferScale.x;
-    ui_->tex_w = std::max(1, static_cast<int>(size.x * fb));
-    ui_->tex_h = std::max(1, static_cast<int>((size.y - 2.0f) * fb));
+    Ui::TextureView& want = ui_->texture_wanted;
+    want = Ui::TextureView{};
     if (size.x > 4 && size.y > 4) {
         const float aspect = size.x / std::max(size.y - 2.0f, 1.0f);
         const glm::vec2 extent(0.5f / ui_->texture_zoom * std::max(aspect, 1.0f),
                                0.5f / ui_->texture_zoom * std::max(1.0f / aspect, 1.0f));
-        ui_->tex_min = ui_->texture_centre - extent;
-        ui_->tex_max = ui_->texture_centre + extent;
-        const unsigned tex = renderer_->render_texture_view(
-            ui_->texture_image, ui_->tex_min, ui_->tex_max, ui_->tex_w, ui_->tex_h,
-            ui_->texture_wire);
+        want.image = ui_->texture_image;
+        want.uv_min = ui_->texture_centre - extent;
+        want.uv_max = ui_->texture_centre + extent;
+        want.width = std::max(1, static_cast<int>(size.x * fb));
+        want.height = std::max(1, static_cast<int>((size.y - 2.0f) * fb));
+        want.wireframe = ui_->texture_wire;
+        const unsigned tex = ui_->texture_name;  // (re)drawn at the end of the frame
         const ImVec2 origin = ImGui::GetCursorScreenPos();
         ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(tex)),
                      ImVec2(size.x, size.y - 2.0f));
@@ -1000,7 +1027,7 @@ void Editor::texture_panel() {
 }
 
 void Editor::warnings_panel() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     const float avail = l.height - l.menu - l.status;
     const float top = l.menu + std::floor(avail * 0.5f);
     const float h = std::floor(avail * 0.25f);
@@ -1011,8 +1038,7 @@ void Editor::warnings_panel() {
     const std::string title = "Warnings (" + std::to_string(count) + ")###Warnings";
     ImGui::Begin(title.c_str(), nullptr, kPanel);
     if (document_.loaded()) {
-        if (ImGui::Checkbox("Highlight affected faces", &ui_->highlight_on)) {
-        }
+        ImGui::Checkbox("Highlight affected faces", &ui_->highlight_on);
         const io::Project& p = document_.project();
         for (const auto& [i, e] : document_.stitch_errors()) {
             ImGui::PushID(i + 100000);
@@ -1053,7 +1079,7 @@ void Editor::warnings_panel() {
 }
 
 void Editor::log_panel() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     const float avail = l.height - l.menu - l.status;
     const float top = l.menu + std::floor(avail * 0.5f) + std::floor(avail * 0.25f);
     place(l.width - l.right, top, l.right, l.height - l.status - top);
@@ -1074,7 +1100,7 @@ void Editor::log_panel() {
 }
 
 void Editor::status_bar() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     place(0, l.height - l.status, l.width, l.status);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 3));
     ImGui::Begin("##status", nullptr,
@@ -1106,7 +1132,7 @@ void Editor::status_bar() {
 }
 
 void Editor::viewport_window() {
-    const Layout l = layout();
+    const Layout& l = ui_->layout;
     viewport_.x = static_cast<int>(l.left);
     viewport_.y = static_cast<int>(l.menu);
     viewport_.width = std::max(1, static_cast<int>(l.width - l.right - l.left));
@@ -1187,8 +1213,7 @@ void Editor::viewport_window() {
             case Ui::Drag::Gizmo:
                 if (sel && ui_->gizmo) {
                     const Box next = ui_->gizmo->update(mouse);
-                    if (next.center != sel->box.center || next.rotation != sel->box.rotation ||
-                        next.size != sel->box.size) {
+                    if (next != sel->box) {
                         sel->box = next;
                         commit(project, 0x617A0u);
                     }
@@ -1196,11 +1221,8 @@ void Editor::viewport_window() {
                 break;
             case Ui::Drag::Surface:
                 if (sel && (delta != glm::vec2(0.0f) || active_gesture_ == 0)) {
-                    const Ray ray = ray_through_pixel(gv.camera, mouse.x, mouse.y, gv.width,
-                                                      gv.height);
-                    if (const auto hit = pick_surface(document_.scene(), ray)) {
-                        const Box next = place_on_surface(sel->box, *hit);
-                        sel->box = next;
+                    if (const auto hit = surface_at(mouse)) {
+                        sel->box = place_on_surface(sel->box, *hit);
                         commit(project, 0x5EAFu);
                     }
                 }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,9 @@ class Editor {
     void warn(const std::string& text);
     void error(const std::string& text);
     void commit(io::Project next, unsigned gesture);
+    // The viewport's centre, and the model's surface under a viewport pixel (y down).
+    glm::vec2 view_centre() const;
+    std::optional<SurfaceHit> surface_at(glm::vec2 viewport_px) const;
     void menu_bar();
     void layers_panel();
     void stitch_panel();

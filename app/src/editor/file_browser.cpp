@@ -6,6 +6,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "texstitch/io/files.h"
+
 namespace fs = std::filesystem;
 
 namespace texstitch::editor {
@@ -71,7 +73,7 @@ void FileBrowser::refresh() {
         const bool dir = it->is_directory(e2);
         if (!dir) {
             if (purpose_ == Purpose::ExportFolder) continue;
-            const std::string ext = lower(it->path().extension().string());
+            const std::string ext = io::lower_extension(name);
             if (std::find(exts.begin(), exts.end(), ext) == exts.end()) continue;
         }
         entries_.push_back({name, dir});
@@ -161,7 +163,7 @@ bool FileBrowser::draw(std::string* out) {
         keep = false;
     }
     if (chosen || !keep) open_ = false;
-    if (chosen && purpose_ == Purpose::SaveProject && lower(fs::path(*out).extension().string()) != ".json")
+    if (chosen && purpose_ == Purpose::SaveProject && io::lower_extension(*out) != ".json")
         *out += ".json";
     return chosen;
 }

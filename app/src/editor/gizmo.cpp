@@ -40,7 +40,7 @@ std::optional<GizmoGeometry> gizmo_geometry(GizmoMode mode, const Box& box, cons
     g.centre = *c;
     const float depth = glm::dot(box.center - cam.eye(), cam.forward());
     if (depth <= 0.0f) return std::nullopt;
-    const float view_height = 2.0f * depth * std::tan(0.5f * cam.fov_y);
+    const float view_height = cam.view_height(depth);
     g.world_length = kGizmoPixels / static_cast<float>(std::max(view.height, 1)) * view_height;
     const glm::mat3 r = glm::mat3_cast(glm::normalize(box.rotation));
     for (int a = 0; a < 3; ++a) {

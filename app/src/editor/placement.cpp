@@ -78,7 +78,7 @@ Box follow_camera(const Box& box, const engine::OrbitCamera& camera, float view_
     const glm::vec3 z = -camera.forward();
     const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), z));
     const glm::vec3 y = glm::cross(z, x);
-    const float view_height = 2.0f * camera.distance * std::tan(0.5f * camera.fov_y);
+    const float view_height = camera.view_height();
     const float aspect = box.size.x / box.size.y;
     const float depth_ratio = box.size.z / box.size.x;
     Box out = box;

@@ -103,6 +103,10 @@ struct Box {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 size{1.0f};  // full extents along box X, Y, Z
 };
+inline bool operator==(const Box& a, const Box& b) {
+    return a.center == b.center && a.rotation == b.rotation && a.size == b.size;
+}
+inline bool operator!=(const Box& a, const Box& b) { return !(a == b); }
 
 enum class BlendMode : std::uint8_t { Over, Multiply, Screen, Overlay, Add };
 const char* blend_mode_name(BlendMode mode);

@@ -18,6 +18,10 @@ struct OrbitCamera {
     glm::mat4 view() const;
     glm::mat4 projection() const;
     glm::mat4 view_projection() const { return projection() * view(); }
+    // The scene height the view spans at `depth` in front of the eye (the target's depth by
+    // default).
+    float view_height(float depth) const;
+    float view_height() const { return view_height(distance); }
 
     // Turns by screen-space deltas (radians), keeping pitch inside (-89, 89) degrees.
     void orbit(float d_yaw, float d_pitch);

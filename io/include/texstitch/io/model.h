@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "texstitch/io/image_io.h"
 #include "texstitch/stitch.h"
 
 namespace texstitch::io {
@@ -38,5 +39,10 @@ struct LoadLimits {
 // Loads a model by its extension (.gltf, .glb or .obj; the content is checked too). Returns ""
 // on success or a one-line error; on error *out is left in an unspecified but valid state.
 std::string load_model(const std::string& path, Model* out, const LoadLimits& limits = {});
+
+// Decodes image `index` of a loaded model (its file, or its embedded bytes) and checks that it has
+// the size its header declared. Returns "" or "MODEL: texture ..." (one line).
+std::string read_model_image(const Model& model, std::size_t index, Image* out,
+                             ImageFileInfo* info);
 
 }  // namespace texstitch::io
