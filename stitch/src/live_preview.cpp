@@ -46,12 +46,12 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         const bool had = i < previous_.size(), has = i < layers.size();
         if (!first_ && had && has && same_layer(previous_[i].layer, layers[i])) continue;
         if (had && !first_) {
-            for (const auto& [image, r] : previous_[i].rects) add_image_rect(dirty, image, r);
+            for (const auto& [image, r] : previous_[i].rects) merge_image_rect(dirty, image, r);
         }
         if (has) {
             changed[i] = true;
             planned[i] = impl.plan(layers[i]);
-            for (const auto& [image, r] : planned[i]) add_image_rect(dirty, image, r);
+            for (const auto& [image, r] : planned[i]) merge_image_rect(dirty, image, r);
         }
     }
     if (!first_ && dirty.empty() && layers.size() == previous_.size()) {
@@ -91,42 +91,54 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         for (const ImageReport& ir : r.images) {
             if (ir.texels_written == 0) continue;
             const ImageSize size = impl.geo.image_sizes[static_cast<std::size_t>(ir.image)];
-            add_image_rect(
-                next[i].rects, ir.image,
-                rect_grow(ir.changed, layers[i].options.padding, size.width, size.height));
+            for (const auto& [image, part] : ir.parts)
+                merge_image_rect(next[i].rects, image,
+                                 grow_by_padding(part, layers[i].options.padding, size));
         }
         report.stitches[i] = std::move(r);
     }
     // Pad the dirty texels and the gutter around them as far as any layer's padding reaches: a
-    // gutter texel outside the dirty rect may take its value from a covered texel inside it,
+    // gutter texel outside the dirty rects may take its value from a covered texel inside one,
     // whose colour just changed. Gutter texels hold either their source value or a padded copy,
     // so that ring is restored from the sources (gutter only) and padded again.
     int reach = 0;
     for (const StitchLayer& l : layers) {
-        reach = l.options.padding < 0 ? -1 : (reach < 0 ? reach : std::max(reach, l.options.padding));
+        reach =
+            l.options.padding < 0 ? -1 : (reach < 0 ? reach : std::max(reach, l.options.padding));
     }
-    for (auto& [image, r] : dirty) {
+    std::vector<std::pair<int, Rect>> padded;
+    for (const auto& [image, r] : dirty) {
+        const ImageSize size = impl.geo.image_sizes[static_cast<std::size_t>(image)];
+        merge_image_rect(padded, image, grow_by_padding(r, reach, size));
+    }
+    std::vector<std::pair<int, int>> skip;  // per row: the dirty rects' spans (restored already)
+    for (const auto& [image, g] : padded) {
         Image& img = images_[static_cast<std::size_t>(image)];
         const Image& src = sources_[static_cast<std::size_t>(image)];
-        const Rect grown = reach < 0 ? Rect{0, 0, img.width, img.height}
-                                     : rect_grow(r, reach, img.width, img.height);
-        if (img.pixels.size() == src.pixels.size() && grown.area() > r.area()) {
-            const std::vector<std::uint8_t>& coverage = stitcher_.coverage(image);
-            const std::size_t px = pixel_bytes(img);
-            for (int y = grown.y0; y < grown.y1; ++y) {
-                const bool inner_row = y >= r.y0 && y < r.y1;
-                for (int x = grown.x0; x < grown.x1; ++x) {
-                    if (inner_row && x == r.x0) x = r.x1;  // the rect itself is restored already
-                    if (x >= grown.x1) break;
-                    const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
-                    if (coverage[i] != 0) continue;
-                    std::memcpy(img.pixels.data() + i * px, src.pixels.data() + i * px, px);
+        if (img.pixels.size() != src.pixels.size()) continue;
+        const std::vector<std::uint8_t>& coverage = stitcher_.coverage(image);
+        const std::size_t px = pixel_bytes(img);
+        for (int y = g.y0; y < g.y1; ++y) {
+            skip.clear();
+            for (const auto& [i, r] : dirty)
+                if (i == image && y >= r.y0 && y < r.y1) skip.emplace_back(r.x0, r.x1);
+            std::sort(skip.begin(), skip.end());
+            std::size_t next_skip = 0;
+            for (int x = g.x0; x < g.x1; ++x) {
+                while (next_skip < skip.size() && skip[next_skip].second <= x) ++next_skip;
+                if (next_skip < skip.size() && x >= skip[next_skip].first) {
+                    x = skip[next_skip].second - 1;
+                    continue;
                 }
+                const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
+                if (coverage[i] != 0) continue;
+                std::memcpy(img.pixels.data() + i * px, src.pixels.data() + i * px, px);
             }
         }
-        r = grown;
-        report.texels_padded += impl.pad(img, image, r);
     }
+    for (const auto& [image, g] : padded)
+        report.texels_padded += impl.pad(images_[static_cast<std::size_t>(image)], image, g);
+    dirty = std::move(padded);
     for (const Footprint& f : next) {
         for (const auto& [image, r] : f.rects) {
             if (std::find(report.changed_images.begin(), report.changed_images.end(), image) ==

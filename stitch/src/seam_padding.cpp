@@ -13,8 +13,8 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     if (region.empty()) return 0;
     // Sources farther than max_radius from the region cannot reach it; competitors for the same
     // gutter texels lie within 2 * max_radius.
-    const int margin = max_radius < 0 ? -1 : 2 * max_radius + 1;
-    const Rect window = rect_grow(region, margin, W, H);
+    const Rect window =
+        max_radius < 0 ? Rect{0, 0, W, H} : rect_grow(region, 2 * max_radius + 1, W, H);
     const int ww = window.x1 - window.x0, wh = window.y1 - window.y0;
     // Per window texel: 0 unclaimed gutter, 1 claimed, 2 covered (a source), 3 a covered texel
     // next to the gutter (a seed).

@@ -282,11 +282,7 @@ std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer)
         const UvTriangle uv = uv_triangle(geo, channel, f.triangle, size.width, size.height);
         const Rect b = stored_bounds(uv, size.width, size.height, wrap_s_of(ch.wrap[f.triangle]),
                                      wrap_t_of(ch.wrap[f.triangle]));
-        add_image_rect(out, image, b);
-    }
-    for (auto& [image, r] : out) {
-        const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
-        r = rect_grow(r, layer.options.padding, size.width, size.height);
+        merge_image_rect(out, image, grow_by_padding(b, layer.options.padding, size));
     }
     return out;
 }
@@ -385,12 +381,24 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         }
         ImageState& st = state(image);
         const int W = size.width, H = size.height;
-        Rect limit{0, 0, W, H};
-        if (clip) {
-            auto it = std::find_if(clip->begin(), clip->end(),
-                                   [&](const auto& p) { return p.first == image; });
-            limit = it == clip->end() ? Rect{} : rect_intersection(limit, it->second);
+        // Where it may write: the whole image, or the clip's rects for this image (several
+        // disjoint ones when a re-stitch redoes separate UV islands).
+        std::vector<Rect> limits;
+        if (!clip) {
+            limits.push_back(Rect{0, 0, W, H});
+        } else {
+            for (const auto& [i, r] : *clip) {
+                const Rect c = rect_intersection(r, Rect{0, 0, W, H});
+                if (i == image && !c.empty()) limits.push_back(c);
+            }
         }
+        Rect limit;
+        for (const Rect& r : limits) limit = rect_union(limit, r);
+        const auto in_limits = [&](const Rect& b) {
+            for (const Rect& r : limits)
+                if (!rect_intersection(b, r).empty()) return true;
+            return false;
+        };
 
         // Step 4: per face, the affine maps texel_xy -> box space -> detail pixels.
         std::vector<FaceSetup>& faces = face_setups;
@@ -414,7 +422,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                         rect_intersection(stored_bounds(s.uv, W, H, wrap_s_of(ch.wrap[f.triangle]),
                                                         wrap_t_of(ch.wrap[f.triangle])),
                                           limit);
-                    if (s.bounds.empty()) continue;
+                    if (s.bounds.empty() || !in_limits(s.bounds)) continue;
                     for (int k = 0; k < 3; ++k) {
                         s.box[k] = f.box[k];
                         s.normal[k] =
@@ -520,32 +528,36 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             // the box, hidden) only keeps the border pass away from it.
             for (std::size_t fi = 0; fi < faces.size(); ++fi) {
                 const FaceSetup& s = faces[fi];
-                const Rect r = rect_intersection(s.bounds, band_rect);
-                if (r.empty()) continue;
+                const Rect in_band = rect_intersection(s.bounds, band_rect);
+                if (in_band.empty()) continue;
                 const std::uint8_t wrap = ch.wrap[s.triangle];
                 const bool bilinear_only = s.footprint.bilinear_only();
                 std::uint32_t count = 0;
-                detail::for_each_centre_span(
-                    s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r,
-                    [&](int jj, int ii, int n, float x, float y) {
-                        std::size_t idx =
-                            static_cast<std::size_t>(jj) * W + static_cast<std::size_t>(ii);
-                        // Each texel from its own x, never by stepping from the span's start:
-                        // the start moves with the clip, and a re-stitch clipped to a dirty
-                        // rect must round exactly as the full stitch does.
-                        const glm::vec3 row = s.origin + y * s.dy;
-                        const glm::vec2 drow = s.detail_origin + y * s.detail_dy;
-                        for (int k = 0; k < n; ++k, ++idx, x += 1.0f) {
-                            if (is_written(scratch[idx])) continue;
-                            const glm::vec3 p = row + x * s.dx;
-                            const glm::vec2 dp = drow + x * s.detail_dx;
-                            scratch[idx] = kDecided;
-                            count +=
-                                shade(s, bilinear_only, idx, p, dp, x, y, false, 0.0f, 0.0f, 0.0f)
-                                    ? 1
-                                    : 0;
-                        }
-                    });
+                for (const Rect& lim : limits) {
+                    const Rect r = rect_intersection(in_band, lim);
+                    if (r.empty()) continue;
+                    detail::for_each_centre_span(
+                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r,
+                        [&](int jj, int ii, int n, float x, float y) {
+                            std::size_t idx =
+                                static_cast<std::size_t>(jj) * W + static_cast<std::size_t>(ii);
+                            // Each texel from its own x, never by stepping from the span's start:
+                            // the start moves with the clip, and a re-stitch clipped to a dirty
+                            // rect must round exactly as the full stitch does.
+                            const glm::vec3 row = s.origin + y * s.dy;
+                            const glm::vec2 drow = s.detail_origin + y * s.detail_dy;
+                            for (int k = 0; k < n; ++k, ++idx, x += 1.0f) {
+                                if (is_written(scratch[idx])) continue;
+                                const glm::vec3 p = row + x * s.dx;
+                                const glm::vec2 dp = drow + x * s.detail_dx;
+                                scratch[idx] = kDecided;
+                                count += shade(s, bilinear_only, idx, p, dp, x, y, false, 0.0f,
+                                               0.0f, 0.0f)
+                                             ? 1
+                                             : 0;
+                            }
+                        });
+                }
                 counts[fi] += count;
             }
             // Pass 1: border texels, whose centre lies outside every stamped face but which
@@ -554,25 +566,30 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             for (std::size_t fi = 0; fi < faces.size(); ++fi) {
                 const FaceSetup& s = faces[fi];
                 if (!s.open_edges) continue;
-                const Rect r = rect_intersection(s.bounds, band_rect);
-                if (r.empty()) continue;
+                const Rect in_band = rect_intersection(s.bounds, band_rect);
+                if (in_band.empty()) continue;
                 const std::uint8_t wrap = ch.wrap[s.triangle];
                 const bool bilinear_only = s.footprint.bilinear_only();
                 std::uint32_t count = 0;
-                detail::rasterize_uv(
-                    s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
-                    [&](int i, int j, float x, float y, float w0, float w1, float w2, bool inside) {
-                        if (inside) return;
-                        const std::size_t idx =
-                            static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i);
-                        if (scratch[idx] != 0) return;
-                        detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
-                        const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
-                        const glm::vec2 dp((p.x / frame.size.x + 0.5f) * dw,
-                                           (0.5f - p.y / frame.size.y) * dh);
-                        count +=
-                            shade(s, bilinear_only, idx, p, dp, x, y, true, w0, w1, w2) ? 1 : 0;
-                    });
+                for (const Rect& lim : limits) {
+                    const Rect r = rect_intersection(in_band, lim);
+                    if (r.empty()) continue;
+                    detail::rasterize_uv(
+                        s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
+                        [&](int i, int j, float x, float y, float w0, float w1, float w2,
+                            bool inside) {
+                            if (inside) return;
+                            const std::size_t idx =
+                                static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i);
+                            if (scratch[idx] != 0) return;
+                            detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
+                            const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
+                            const glm::vec2 dp((p.x / frame.size.x + 0.5f) * dw,
+                                               (0.5f - p.y / frame.size.y) * dh);
+                            count +=
+                                shade(s, bilinear_only, idx, p, dp, x, y, true, w0, w1, w2) ? 1 : 0;
+                        });
+                }
                 counts[fi] += count;
             }
         };
@@ -619,6 +636,9 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 if (wrote[fi]) changed = rect_union(changed, faces[fi].bounds);
             }
             ir.changed = changed;
+            for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+                if (wrote[fi]) merge_image_rect(ir.parts, image, faces[fi].bounds);
+            }
             st.changed_extent = rect_union(st.changed_extent, changed);
             st.max_code = std::max(st.max_code, code);
             std::vector<std::uint32_t> stamped;
@@ -651,8 +671,7 @@ std::size_t Stitcher::Impl::pad(Image& image, int index, const Rect& region) {
     if (st.max_code <= 1) return 0;  // nothing changed, or only with padding 0
     // No gutter within reach of the region: nothing to grow into.
     const int max_radius = st.max_code == 255 ? -1 : st.max_code - 1;
-    const Rect reach =
-        rect_grow(region, max_radius < 0 ? -1 : max_radius, image.width, image.height);
+    const Rect reach = grow_by_padding(region, max_radius, ImageSize{image.width, image.height});
     bool gutter = false;
     for (int ty = reach.y0 / kGutterTile; ty <= (reach.y1 - 1) / kGutterTile && !gutter; ++ty) {
         for (int tx = reach.x0 / kGutterTile; tx <= (reach.x1 - 1) / kGutterTile; ++tx) {
@@ -717,8 +736,7 @@ StackReport Stitcher::apply(std::vector<Image>& images, const std::vector<Stitch
             if (ir.texels_written == 0) continue;
             const ImageSize size = impl_->geo.image_sizes[static_cast<std::size_t>(ir.image)];
             Rect& region = pad_region[static_cast<std::size_t>(ir.image)];
-            region = rect_union(
-                region, rect_grow(ir.changed, layer.options.padding, size.width, size.height));
+            region = rect_union(region, grow_by_padding(ir.changed, layer.options.padding, size));
         }
         out.stitches.push_back(std::move(r));
     }

@@ -117,6 +117,27 @@ void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Re
     list.emplace_back(image, r);
 }
 
+void merge_image_rect(std::vector<std::pair<int, Rect>>& list, int image, Rect r) {
+    if (r.empty()) return;
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            if (list[i].first != image || rect_intersection(list[i].second, r).empty()) continue;
+            r = rect_union(r, list[i].second);
+            list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
+            merged = true;
+            break;
+        }
+    }
+    list.emplace_back(image, r);
+}
+
+Rect grow_by_padding(const Rect& r, int padding, ImageSize size) {
+    if (r.empty()) return r;
+    if (padding < 0) return Rect{0, 0, size.width, size.height};
+    return rect_grow(r, padding, size.width, size.height);
+}
+
 std::string validate_layer(const Box& box, const StitchOptions& o) {
     const float values[] = {box.center.x,   box.center.y,   box.center.z,   box.rotation.x,
                             box.rotation.y, box.rotation.z, box.rotation.w, box.size.x,

@@ -35,6 +35,11 @@ Rect rect_intersection(const Rect& a, const Rect& b);
 Rect rect_grow(const Rect& r, int by, int width, int height);  // clamped to the image
 // Adds `r` to the entry for `image` in a per-image list of rects (their union), or appends one.
 void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r);
+// Adds `r` to a per-image list of disjoint rects: it is merged with every rect of that image it
+// overlaps (their bounding rect), until it overlaps none; rects far apart stay apart.
+void merge_image_rect(std::vector<std::pair<int, Rect>>& list, int image, Rect r);
+// `r` grown by a stitch's seam padding, clamped to the image; the whole image for kPaddingFill.
+Rect grow_by_padding(const Rect& r, int padding, ImageSize size);
 
 // The detail prepared for sampling: linear light (colour targets) or raw data (data targets),
 // premultiplied by its straight alpha, as a box-filtered mip pyramid, level 0 first. Stored as
@@ -89,6 +94,9 @@ struct ImageReport {
     std::size_t faces_stamped = 0;   // faces that wrote at least one texel into this image
     std::size_t texels_written = 0;  // texels stamped (padding not included)
     Rect changed;                    // bounding rect of the stamped texels
+    // The stamped texels as disjoint rects (one per group of overlapping face bounds, so a
+    // stamp on two distant UV islands gives two), entries of this image only.
+    std::vector<std::pair<int, Rect>> parts;
 };
 
 struct StitchReport {
@@ -141,8 +149,9 @@ class Stitcher {
     // StitchReport::error and that layer is skipped; the others are applied.
     StackReport apply(std::vector<Image>& images, const std::vector<StitchLayer>& layers);
 
-    // The images `layer` would stamp, each with the texel rect it may touch (its seam padding
-    // included). Cheap: face selection only. Lets a caller decode just the textures it needs.
+    // The images `layer` would stamp, each with the texel rects it may touch (its seam padding
+    // included; an image appears once per group of overlapping face bounds). Cheap: face selection
+    // only. Lets a caller decode just the textures it needs.
     std::vector<std::pair<int, Rect>> plan(const StitchLayer& layer);
 
     // The texels of `image` that some triangle covers (1 = partly, 2 = texel centre inside),

@@ -106,7 +106,9 @@ struct Box {
 inline bool operator==(const Box& a, const Box& b) {
     return a.center == b.center && a.rotation == b.rotation && a.size == b.size;
 }
-inline bool operator!=(const Box& a, const Box& b) { return !(a == b); }
+inline bool operator!=(const Box& a, const Box& b) {
+    return !(a == b);
+}
 
 enum class BlendMode : std::uint8_t { Over, Multiply, Screen, Overlay, Add };
 const char* blend_mode_name(BlendMode mode);
