@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
             }
         } else if (a == "--view") {
             const std::string* v = value("YAW,PITCH in degrees");
-            if (!v || std::sscanf(v->c_str(), "%f,%f", &shot.yaw_degrees, &shot.pitch_degrees) != 2) {
+            if (!v ||
+                std::sscanf(v->c_str(), "%f,%f", &shot.yaw_degrees, &shot.pitch_degrees) != 2) {
                 std::fprintf(stderr, "texstitch: --view needs YAW,PITCH in degrees\n");
                 return kExitUsage;
             }
@@ -70,7 +71,8 @@ int main(int argc, char** argv) {
                 return kExitUsage;
             }
         } else if (!a.empty() && a[0] == '-') {
-            std::fprintf(stderr, "texstitch: unknown option %s (see texstitch --help)\n", a.c_str());
+            std::fprintf(stderr, "texstitch: unknown option %s (see texstitch --help)\n",
+                         a.c_str());
             return kExitUsage;
         } else if (input.empty()) {
             input = a;

@@ -31,8 +31,10 @@ TEST(screenshot, renders_the_editor_on_a_project_into_a_png) {
     // Not one flat colour: panels, text and the model are there.
     std::size_t distinct = 0;
     std::vector<bool> seen(1 << 15, false);
-    for (std::size_t i = 0; i + 3 < shot.pixels.size(); i += static_cast<std::size_t>(shot.channels)) {
-        const int key = (shot.pixels[i] >> 3) << 10 | (shot.pixels[i + 1] >> 3) << 5 | (shot.pixels[i + 2] >> 3);
+    for (std::size_t i = 0; i + 3 < shot.pixels.size();
+         i += static_cast<std::size_t>(shot.channels)) {
+        const int key = (shot.pixels[i] >> 3) << 10 | (shot.pixels[i + 1] >> 3) << 5 |
+                        (shot.pixels[i + 2] >> 3);
         if (!seen[static_cast<std::size_t>(key)]) {
             seen[static_cast<std::size_t>(key)] = true;
             ++distinct;

@@ -24,7 +24,9 @@ std::vector<Image> full_stitch(editor::Document& doc) {
         const editor::LoadedDetail& d = doc.detail_of(s);
         EXPECT_EQ(d.error, "");
         pyramids.push_back(std::make_unique<DetailPyramid>());
-        EXPECT_EQ(prepare_detail(d.image, is_colour_channel(s.options.target), pyramids.back().get()), "");
+        EXPECT_EQ(
+            prepare_detail(d.image, is_colour_channel(s.options.target), pyramids.back().get()),
+            "");
         layers.push_back({pyramids.back().get(), s.box, s.options});
     }
     Stitcher fresh(doc.scene());
@@ -43,7 +45,8 @@ TEST(document, live_preview_after_random_edits_equals_a_full_stitch) {
         io::Project p = doc.project();
         Box& b = p.stitches[rng() % p.stitches.size()].box;
         b.center += glm::vec3(u(rng), u(rng), u(rng)) * 0.01f;
-        const glm::vec3 axis = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
+        const glm::vec3 axis =
+            glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 0.01f));
         b.rotation = glm::normalize(glm::angleAxis(0.1f * u(rng), axis) * b.rotation);
         b.size *= 1.0f + 0.05f * u(rng);
         if (step % 7 == 0) p.stitches[0].options.padding = step % 14 == 0 ? kPaddingFill : 8;

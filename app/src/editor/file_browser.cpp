@@ -95,9 +95,9 @@ bool FileBrowser::draw(std::string* out) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.5f),
                             ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(std::min(720.0f, vp->Size.x * 0.9f),
-                                    std::min(520.0f, vp->Size.y * 0.85f)),
-                             ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(
+        ImVec2(std::min(720.0f, vp->Size.x * 0.9f), std::min(520.0f, vp->Size.y * 0.85f)),
+        ImGuiCond_Appearing);
     bool chosen = false;
     bool keep = true;
     if (ImGui::BeginPopupModal(title, &keep)) {
@@ -155,7 +155,8 @@ bool FileBrowser::draw(std::string* out) {
         }
         if (!can) ImGui::EndDisabled();
         ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+        if (ImGui::Button("Cancel", ImVec2(120, 0)) ||
+            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
             keep = false;
         if (chosen || !keep) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();

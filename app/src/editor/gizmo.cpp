@@ -51,8 +51,8 @@ std::optional<GizmoGeometry> gizmo_geometry(GizmoMode mode, const Box& box, cons
             std::vector<glm::vec2>& ring = g.rings[static_cast<std::size_t>(a)];
             for (int k = 0; k <= 64; ++k) {
                 const float t = static_cast<float>(k) / 64.0f * 6.2831853f;
-                const auto p = to_screen(view, box.center + g.world_length * (std::cos(t) * u +
-                                                                              std::sin(t) * v));
+                const auto p = to_screen(
+                    view, box.center + g.world_length * (std::cos(t) * u + std::sin(t) * v));
                 if (p) ring.push_back(*p);
             }
         } else {
@@ -91,7 +91,11 @@ GizmoHandle gizmo_hit(GizmoMode mode, const Box& box, const GizmoView& view, glm
 
 GizmoDrag::GizmoDrag(GizmoMode mode, GizmoHandle handle, const Box& box, const GizmoView& view,
                      glm::vec2 mouse, bool keep_aspect)
-    : mode_(mode), handle_(handle), start_(box), view_(view), mouse0_(mouse),
+    : mode_(mode),
+      handle_(handle),
+      start_(box),
+      view_(view),
+      mouse0_(mouse),
       keep_aspect_(keep_aspect) {
     view_.camera = camera_for(view);
     if (handle == GizmoHandle::X || handle == GizmoHandle::Y || handle == GizmoHandle::Z) {
