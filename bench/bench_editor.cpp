@@ -6,10 +6,15 @@
 //   bench_editor [frames]
 //
 // The workload is the bundled Cesium Man sample with its base-colour texture scaled to 2048^2
-// and 4096^2 (the detail sizes stay), a drag of the chest rose by a small step every frame.
+// and 4096^2 (the details stay as they are). Measured:
+//   idle frame           nothing changes
+//   exact change         the chest rose moved by a drag's step through the project, re-stitched
+//                        exactly in that frame
+//   drag frame           a real drag of the rose's move handle, one pixel a frame, through
+//                        ImGuiIO: at 4096^2 the editor shows the reduced-resolution draft
+//   release              the frame the button comes up: the exact re-stitch of the drag's end
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,10 +22,9 @@
 
 #include "editor/editor.h"
 #include "support/osmesa_context.h"
+#include "support/scaled_sample.h"
 #include "support/temp_dir.h"
-#include "texstitch/io/image_io.h"
 
-namespace fs = std::filesystem;
 using namespace texstitch;
 
 namespace {
@@ -30,29 +34,18 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// The sample with its texture resampled (nearest) to size x size.
-std::string make_workload(const std::string& dir, int size) {
-    const std::string sample = TEXSTITCH_SOURCE_DIR "/resources/samples/cesium-man";
-    fs::create_directories(dir + "/model");
-    fs::copy(sample + "/details", dir + "/details", fs::copy_options::recursive);
-    fs::copy_file(sample + "/model/CesiumMan.gltf", dir + "/model/CesiumMan.gltf");
-    fs::copy_file(sample + "/model/CesiumMan_data.bin", dir + "/model/CesiumMan_data.bin");
-    fs::copy_file(sample + "/tattoo.json", dir + "/tattoo.json");
-    Image src, big;
-    io::ImageFileInfo info;
-    if (!io::read_image(sample + "/model/CesiumMan_img0.jpg", &src, &info).empty()) return "";
-    big = src;
-    big.width = big.height = size;
-    const std::size_t px = pixel_bytes(src);
-    big.pixels.resize(static_cast<std::size_t>(size) * size * px);
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            const std::size_t s =
-                (static_cast<std::size_t>(y * src.height / size) * src.width + x * src.width / size) * px;
-            std::copy_n(&src.pixels[s], px, &big.pixels[(static_cast<std::size_t>(y) * size + x) * px]);
-        }
-    if (!io::write_image_atomic(dir + "/model/CesiumMan_img0.jpg", big, info).empty()) return "";
-    return dir + "/tattoo.json";
+struct Series {
+    std::vector<double> frame, stitch, upload;
+    void add(const editor::FrameStats& s) {
+        frame.push_back(s.frame_ms);
+        stitch.push_back(s.stitch_ms);
+        upload.push_back(s.upload_ms);
+    }
+};
+
+void print(int size, const char* what, const Series& s) {
+    std::printf("%-6d %-22s %10.1f %10.1f %10.1f\n", size, what, median(s.frame), median(s.stitch),
+                median(s.upload));
 }
 
 }  // namespace
@@ -64,11 +57,11 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_editor: %s\n", ctx.error().c_str());
         return 1;
     }
-    std::printf("%-6s %-28s %10s %10s %10s\n", "size", "measure", "median ms", "stitch ms",
+    std::printf("%-6s %-22s %10s %10s %10s\n", "size", "frame", "median ms", "stitch ms",
                 "upload ms");
     for (int size : {2048, 4096}) {
         test::TempDir tmp;
-        const std::string project = make_workload(tmp.path(), size);
+        const std::string project = test::make_scaled_sample(tmp.path(), size);
         if (project.empty()) return 1;
         editor::Editor ed;
         if (!ed.init().empty()) return 1;
@@ -80,24 +73,46 @@ int main(int argc, char** argv) {
         if (!ed.open(project).empty()) return 1;
         ed.select(0);
         for (int i = 0; i < 5; ++i) ed.frame();
-        std::vector<double> idle;
+
+        Series idle, exact, drag, release;
         for (int i = 0; i < frames; ++i) {
             ed.frame();
-            idle.push_back(ed.stats().frame_ms);
+            idle.add(ed.stats());
         }
-        std::vector<double> latency, stitch, upload;
         for (int i = 0; i < frames; ++i) {
             io::Project p = ed.document().project();
-            p.stitches[0].box.center.x += (i % 2 ? -1.0f : 1.0f) * 0.004f;  // a drag's step
+            p.stitches[0].box.center.x += (i % 2 ? -1.0f : 1.0f) * 0.004f;
             ed.document().edit(std::move(p), i == 0);
             ed.frame();  // the change, the re-stitch and the upload all land in this frame
-            latency.push_back(ed.stats().frame_ms);
-            stitch.push_back(ed.stats().stitch_ms);
-            upload.push_back(ed.stats().upload_ms);
+            exact.add(ed.stats());
         }
-        std::printf("%-6d %-28s %10.1f %10s %10s\n", size, "idle frame", median(idle), "-", "-");
-        std::printf("%-6d %-28s %10.1f %10.1f %10.1f\n", size, "change -> updated preview",
-                    median(latency), median(stitch), median(upload));
+        for (int round = 0; round < 3; ++round) {
+            const auto g =
+                editor::gizmo_geometry(editor::GizmoMode::Translate,
+                                       ed.document().project().stitches[0].box, ed.gizmo_view());
+            if (!g) return 1;
+            const engine::Viewport v = ed.viewport();
+            const glm::vec2 grab =
+                glm::floor(g->centre + 0.7f * (g->ends[0] - g->centre) +
+                           glm::vec2(static_cast<float>(v.x), static_cast<float>(v.y)));
+            io.MousePos = ImVec2(grab.x, grab.y);
+            ed.frame();
+            io.MouseDown[0] = true;
+            ed.frame();
+            for (int i = 1; i <= frames / 3; ++i) {
+                io.MousePos = ImVec2(grab.x + static_cast<float>(round % 2 ? -i : i), grab.y);
+                ed.frame();
+                if (ed.stats().restitched) drag.add(ed.stats());
+            }
+            io.MouseDown[0] = false;
+            ed.frame();
+            release.add(ed.stats());
+            ed.frame();
+        }
+        print(size, "idle", idle);
+        print(size, "exact change", exact);
+        print(size, ed.document().draft_scale() > 1 ? "drag (draft)" : "drag (exact)", drag);
+        print(size, "release (exact)", release);
     }
     return 0;
 }

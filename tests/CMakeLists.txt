@@ -46,7 +46,9 @@ gtest_discover_tests(test_screenshot PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60
 # Engine tests draw into an OSMesa context; they link Mesa's libOSMesa as their GL provider.
 find_library(OSMESA_LIBRARY OSMesa)
 if(OSMESA_LIBRARY)
-  add_library(texstitch_offscreen STATIC support/osmesa_context.cpp support/image_compare.cpp)
+  add_library(texstitch_offscreen STATIC support/osmesa_context.cpp support/image_compare.cpp
+                                         support/scaled_sample.cpp)
+  target_compile_definitions(texstitch_offscreen PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_include_directories(texstitch_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(texstitch_offscreen PUBLIC ${OSMESA_LIBRARY} texstitch::io texstitch::stitch PRIVATE texstitch_warnings)
 

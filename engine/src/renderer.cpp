@@ -52,7 +52,17 @@ GLint wrap_of(Wrap w) {
 }  // namespace
 
 std::vector<std::uint8_t> to_display_rgba8(const Image& img, const Rect& r, bool as_data) {
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(r.x1 - r.x0) * (r.y1 - r.y0) * 4);
+    std::vector<std::uint8_t> out;
+    to_display_rgba8(img, r, as_data, &out);
+    return out;
+}
+
+void to_display_rgba8(const Image& img, const Rect& r, bool as_data,
+                      std::vector<std::uint8_t>* out_buffer) {
+    // Grown, never shrunk: a reused buffer is neither zeroed again nor page-faulted again.
+    const std::size_t bytes = static_cast<std::size_t>(r.x1 - r.x0) * (r.y1 - r.y0) * 4;
+    if (out_buffer->size() < bytes) out_buffer->resize(bytes);
+    std::uint8_t* out = out_buffer->data();
     const int n = img.channels;
     const bool encode = !as_data && img.encoding == Encoding::Linear;
     std::size_t o = 0;
@@ -68,7 +78,7 @@ std::vector<std::uint8_t> to_display_rgba8(const Image& img, const Rect& r, bool
                 out[o + 3] = n == 4 ? src[3] : 255;
             }
         }
-        return out;
+        return;
     }
     for (int y = r.y0; y < r.y1; ++y) {
         for (int x = r.x0; x < r.x1; ++x) {
@@ -108,7 +118,6 @@ std::vector<std::uint8_t> to_display_rgba8(const Image& img, const Rect& r, bool
             }
         }
     }
-    return out;
 }
 
 namespace {
@@ -200,6 +209,19 @@ struct Renderer::Impl {
     std::vector<std::vector<glm::vec3>> positions;     // per primitive, for highlights
     std::vector<std::vector<std::uint32_t>> indices;
     std::vector<std::pair<GLuint, glm::ivec2>> details;  // id -> texture, size (0 = freed)
+    std::vector<std::uint8_t> upload;                    // reused by update_image
+    struct Draft {
+        GLuint texture = 0;
+        int width = 0, height = 0;
+        bool shown = false;
+    };
+    std::vector<Draft> drafts;  // per image
+    // The texture an image is drawn with: its draft while one is shown.
+    GLuint shown(int image) const {
+        if (image < 0 || image >= static_cast<int>(textures.size())) return 0;
+        const std::size_t i = static_cast<std::size_t>(image);
+        return i < drafts.size() && drafts[i].shown ? drafts[i].texture : textures[i];
+    }
     GLuint view_fbo = 0, view_texture = 0;
     int view_w = 0, view_h = 0;
     glm::vec3 lo{0.0f}, hi{0.0f};
@@ -214,6 +236,9 @@ struct Renderer::Impl {
         for (GLuint t : textures)
             if (t) glDeleteTextures(1, &t);
         textures.clear();
+        for (Draft& d : drafts)
+            if (d.texture) glDeleteTextures(1, &d.texture);
+        drafts.clear();
         data_image.clear();
         uv_lines.clear();
         highlight.clear();
@@ -389,19 +414,62 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
 }
 
 void Renderer::update_image(int image, const Image& pixels, const Rect& dirty) {
+    update_image(image, pixels, std::vector<Rect>{dirty});
+}
+
+void Renderer::update_image(int image, const Image& pixels, const std::vector<Rect>& dirty) {
     Impl& m = *impl_;
     if (image < 0 || image >= static_cast<int>(m.textures.size()) ||
         !m.textures[static_cast<std::size_t>(image)])
         return;
-    const Rect r = rect_intersection(dirty, Rect{0, 0, pixels.width, pixels.height});
-    if (r.empty()) return;
-    const std::vector<std::uint8_t> rgba =
-        to_display_rgba8(pixels, r, m.data_image[static_cast<std::size_t>(image)]);
     glBindTexture(GL_TEXTURE_2D, m.textures[static_cast<std::size_t>(image)]);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA,
-                    GL_UNSIGNED_BYTE, rgba.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
+    bool any = false;
+    for (const Rect& d : dirty) {
+        const Rect r = rect_intersection(d, Rect{0, 0, pixels.width, pixels.height});
+        if (r.empty()) continue;
+        to_display_rgba8(pixels, r, m.data_image[static_cast<std::size_t>(image)], &m.upload);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA,
+                        GL_UNSIGNED_BYTE, m.upload.data());
+        any = true;
+    }
+    if (any) glGenerateMipmap(GL_TEXTURE_2D);  // once, after every rect is in
+}
+
+void Renderer::update_draft(int image, const Image& draft, const std::vector<Rect>& dirty) {
+    Impl& m = *impl_;
+    if (image < 0 || image >= static_cast<int>(m.textures.size()) || !validate_image(draft).empty())
+        return;
+    if (m.drafts.size() < m.textures.size()) m.drafts.resize(m.textures.size());
+    Impl::Draft& d = m.drafts[static_cast<std::size_t>(image)];
+    if (!d.texture || d.width != draft.width || d.height != draft.height) {
+        if (d.texture) glDeleteTextures(1, &d.texture);
+        d.texture = upload_texture(draft, m.data_image[static_cast<std::size_t>(image)]);
+        d.width = draft.width;
+        d.height = draft.height;
+    } else {
+        glBindTexture(GL_TEXTURE_2D, d.texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        for (const Rect& dr : dirty) {
+            const Rect r = rect_intersection(dr, Rect{0, 0, draft.width, draft.height});
+            if (r.empty()) continue;
+            to_display_rgba8(draft, r, m.data_image[static_cast<std::size_t>(image)], &m.upload);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA,
+                            GL_UNSIGNED_BYTE, m.upload.data());
+        }
+        glGenerateMipmap(GL_TEXTURE_2D);
+    }
+    d.shown = true;
+}
+
+void Renderer::clear_drafts() {
+    for (Impl::Draft& d : impl_->drafts) d.shown = false;
+}
+
+bool Renderer::has_draft(int image) const {
+    const Impl& m = *impl_;
+    return image >= 0 && image < static_cast<int>(m.drafts.size()) &&
+           m.drafts[static_cast<std::size_t>(image)].shown;
 }
 
 unsigned Renderer::texture_of(int image) const {
@@ -522,10 +590,9 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
         bool has[2] = {false, false};
         const Channel channels[2] = {Channel::BaseColor, Channel::Normal};
         for (int unit = 0; unit < 2; ++unit) {
-            const TextureBinding* b = mat ? &mat->channels[static_cast<int>(channels[unit])] : nullptr;
-            const GLuint tex = (b && b->image >= 0 && b->image < static_cast<int>(m.textures.size()))
-                                   ? m.textures[static_cast<std::size_t>(b->image)]
-                                   : 0;
+            const TextureBinding* b =
+                mat ? &mat->channels[static_cast<int>(channels[unit])] : nullptr;
+            const GLuint tex = b ? m.shown(b->image) : 0;
             glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
             glBindTexture(GL_TEXTURE_2D, tex);
             if (tex) {
@@ -576,18 +643,17 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
         auto corner = [&](float x, float y, float z) {
             return o.box.center + r * glm::vec3(x * h.x, y * h.y, z * h.z);
         };
-        const glm::vec4 edge = o.selected ? glm::vec4(1.0f, 0.78f, 0.2f, 1.0f)
-                                          : glm::vec4(0.75f, 0.8f, 0.9f, 0.8f);
+        const glm::vec4 edge =
+            o.selected ? glm::vec4(1.0f, 0.78f, 0.2f, 1.0f) : glm::vec4(0.75f, 0.8f, 0.9f, 0.8f);
         // Translucent sides, then the detail on the front face, both depth-tested.
         std::vector<OverlayVertex> sides;
         const glm::vec4 side_colour(0.55f, 0.7f, 1.0f, o.selected ? 0.12f : 0.07f);
-        const int faces[6][4][3] = {
-            {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
-            {{-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}, {-1, -1, 1}},
-            {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},
-            {{-1, -1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, -1, -1}},
-            {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},
-            {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}};
+        const int faces[6][4][3] = {{{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},
+                                    {{-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}, {-1, -1, 1}},
+                                    {{1, -1, -1}, {1, -1, 1}, {1, 1, 1}, {1, 1, -1}},
+                                    {{-1, -1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, -1, -1}},
+                                    {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},
+                                    {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}};
         for (const auto& f : faces) {
             const int order[6] = {0, 1, 2, 0, 2, 3};
             for (int k : order) {
@@ -600,10 +666,9 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
         }
         m.use_overlay(vpm, 0, 0, glm::vec4(1.0f));
         m.draw_stream(GL_TRIANGLES, sides);
-        const GLuint detail =
-            o.detail >= 0 && o.detail < static_cast<int>(m.details.size())
-                ? m.details[static_cast<std::size_t>(o.detail)].first
-                : 0;
+        const GLuint detail = o.detail >= 0 && o.detail < static_cast<int>(m.details.size())
+                                  ? m.details[static_cast<std::size_t>(o.detail)].first
+                                  : 0;
         // The detail shows on the front face only from the front: seen from behind it would
         // read mirrored.
         const bool from_front = glm::dot(camera.eye() - corner(0, 0, 1), r[2]) > 0.0f;
@@ -614,7 +679,9 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
                 {corner(-1, 1, 1), {0, 0}, white}, {corner(1, 1, 1), {1, 0}, white},
                 {corner(1, -1, 1), {1, 1}, white}, {corner(-1, 1, 1), {0, 0}, white},
                 {corner(1, -1, 1), {1, 1}, white}, {corner(-1, -1, 1), {0, 1}, white}};
-            m.use_overlay(vpm, detail, 1, glm::vec4(1.0f, 1.0f, 1.0f, 0.75f));
+            // Faint, so that the stamped result under it stays visible: the box shows what it
+            // projects, the model shows what it got.
+            m.use_overlay(vpm, detail, 1, glm::vec4(1.0f, 1.0f, 1.0f, 0.3f));
             glDisable(GL_DEPTH_TEST);
             m.draw_stream(GL_TRIANGLES, front);
             glEnable(GL_DEPTH_TEST);
@@ -639,10 +706,10 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
         add_line(lines, corner(0, 0, 1), tip, arrow);
         const float head = 0.15f * std::min(h.x, h.y);
         for (int s = -1; s <= 1; s += 2) {
-            add_line(lines, tip, tip + r * glm::vec3(static_cast<float>(s) * head, 0.0f, 2.0f * head),
-                     arrow);
-            add_line(lines, tip, tip + r * glm::vec3(0.0f, static_cast<float>(s) * head, 2.0f * head),
-                     arrow);
+            add_line(lines, tip,
+                     tip + r * glm::vec3(static_cast<float>(s) * head, 0.0f, 2.0f * head), arrow);
+            add_line(lines, tip,
+                     tip + r * glm::vec3(0.0f, static_cast<float>(s) * head, 2.0f * head), arrow);
         }
         glDisable(GL_DEPTH_TEST);
         m.use_overlay(vpm, 0, 0, glm::vec4(1.0f));
@@ -688,7 +755,7 @@ unsigned Renderer::render_texture_view(int image, glm::vec2 uv_min, glm::vec2 uv
                            glm::vec4(0, 2.0f / (uv_max.y - uv_min.y), 0, 0), glm::vec4(0, 0, 1, 0),
                            glm::vec4(-(uv_max.x + uv_min.x) / (uv_max.x - uv_min.x),
                                      -(uv_max.y + uv_min.y) / (uv_max.y - uv_min.y), 0, 1));
-    const GLuint tex = texture_of(image);
+    const GLuint tex = m.shown(image);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     if (tex) {
@@ -696,9 +763,9 @@ unsigned Renderer::render_texture_view(int image, glm::vec2 uv_min, glm::vec2 uv
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         const glm::vec4 w(1.0f);
-        const std::vector<OverlayVertex> quad = {
-            {{0, 0, 0}, {0, 0}, w}, {{1, 0, 0}, {1, 0}, w}, {{1, 1, 0}, {1, 1}, w},
-            {{0, 0, 0}, {0, 0}, w}, {{1, 1, 0}, {1, 1}, w}, {{0, 1, 0}, {0, 1}, w}};
+        const std::vector<OverlayVertex> quad = {{{0, 0, 0}, {0, 0}, w}, {{1, 0, 0}, {1, 0}, w},
+                                                 {{1, 1, 0}, {1, 1}, w}, {{0, 0, 0}, {0, 0}, w},
+                                                 {{1, 1, 0}, {1, 1}, w}, {{0, 1, 0}, {0, 1}, w}};
         m.use_overlay(matrix, tex, is_data_image(image) ? 2 : 1, glm::vec4(1.0f));
         m.draw_stream(GL_TRIANGLES, quad);
     }

@@ -15,6 +15,7 @@
 
 #include "editor/editor.h"
 #include "support/osmesa_context.h"
+#include "support/scaled_sample.h"
 #include "support/temp_dir.h"
 #include "texstitch/io/files.h"
 
@@ -109,9 +110,9 @@ class EditorWindow : public ::testing::Test {
         const editor::GizmoView gv = editor_->gizmo_view();
         const engine::Viewport v = editor_->viewport();
         const glm::vec2 p = window_px - glm::vec2(static_cast<float>(v.x), static_cast<float>(v.y));
-        return editor::pick_surface(editor_->document().scene(),
-                                    editor::ray_through_pixel(gv.camera, p.x, p.y, gv.width,
-                                                              gv.height));
+        return editor::pick_surface(
+            editor_->document().scene(),
+            editor::ray_through_pixel(gv.camera, p.x, p.y, gv.width, gv.height));
     }
 
     std::unique_ptr<test::OffscreenContext> ctx_;
@@ -133,7 +134,8 @@ TEST_F(EditorWindow, opens_the_sample_and_lays_out_a_viewport) {
     for (int y = v.y; y < v.y + v.height; y += 4) {
         for (int x = v.x; x < v.x + v.width; x += 4) {
             const std::uint8_t* px =
-                &shot.pixels[(static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)) * 4];
+                &shot.pixels[(static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)) *
+                             4];
             if (std::abs(px[0] - std::lround(view.background.r * 255.0f)) > 12) ++model_pixels;
         }
     }
@@ -164,8 +166,10 @@ TEST_F(EditorWindow, dragging_a_translate_handle_moves_the_cube_by_the_cursor_di
     const glm::mat3 r = glm::mat3_cast(before.rotation);
     const glm::vec3 moved = after.center - before.center;
     const float depth = glm::dot(before.center - gv.camera.eye(), gv.camera.forward());
-    const float pixel = 2.0f * depth * std::tan(0.5f * gv.camera.fov_y) / static_cast<float>(gv.height);
-    const float across = std::sqrt(std::max(0.0f, 1.0f - std::pow(glm::dot(r[0], gv.camera.forward()), 2.0f)));
+    const float pixel =
+        2.0f * depth * std::tan(0.5f * gv.camera.fov_y) / static_cast<float>(gv.height);
+    const float across =
+        std::sqrt(std::max(0.0f, 1.0f - std::pow(glm::dot(r[0], gv.camera.forward()), 2.0f)));
     EXPECT_NEAR(glm::dot(moved, r[0]), pixels * pixel / across, 0.03f * pixels * pixel);
     EXPECT_NEAR(glm::dot(moved, r[1]), 0.0f, 1e-5f);
     EXPECT_NEAR(glm::dot(moved, r[2]), 0.0f, 1e-5f);
@@ -203,7 +207,8 @@ TEST_F(EditorWindow, rotate_and_scale_handles_follow_the_keys_and_the_cursor) {
     };
     move(on_ring(0.785398f));
     press(ImGuiMouseButton_Left);
-    for (int i = 1; i <= 12; ++i) move(on_ring(0.785398f + 1.5707963f * static_cast<float>(i) / 12.0f));
+    for (int i = 1; i <= 12; ++i)
+        move(on_ring(0.785398f + 1.5707963f * static_cast<float>(i) / 12.0f));
     release(ImGuiMouseButton_Left);
     const glm::quat turn = box(0).rotation * glm::inverse(before.rotation);
     const glm::vec3 z = glm::mat3_cast(before.rotation)[2];
@@ -272,7 +277,9 @@ TEST_F(EditorWindow, camera_follow_moves_the_cube_with_the_orbit_until_dropped) 
     drag(c, c + glm::vec2(-80.0f, 0.0f), ImGuiMouseButton_Middle);
     EXPECT_NE(editor_->camera().yaw, yaw0);
     const Box followed = box(0);
-    EXPECT_GT(glm::length(followed.center - start.center) + glm::angle(followed.rotation * glm::inverse(start.rotation)), 1e-3f);
+    EXPECT_GT(glm::length(followed.center - start.center) +
+                  glm::angle(followed.rotation * glm::inverse(start.rotation)),
+              1e-3f);
     // The cube faces the camera: its +Z points back along the view.
     EXPECT_GT(glm::dot(glm::mat3_cast(followed.rotation)[2], -editor_->camera().forward()), 0.999f);
     // Zooming in scales it with the view.
@@ -384,9 +391,63 @@ TEST_F(EditorWindow, preview_texture_in_gl_equals_the_stitch_modules_output) {
                                               expected_image.width, expected_image.height);
         ASSERT_EQ(gl.pixels.size(), expected.size());
         EXPECT_TRUE(gl.pixels == expected) << "image " << i << " differs from the stitch output";
-        const std::vector<std::uint8_t>& got = doc.preview_images()[static_cast<std::size_t>(i)].pixels;
+        const std::vector<std::uint8_t>& got =
+            doc.preview_images()[static_cast<std::size_t>(i)].pixels;
         EXPECT_TRUE(got == expected_image.pixels) << "the live preview differs from a full stitch";
     }
+}
+
+// Large textures: a drag shows the reduced-resolution draft, and the frame the button comes up
+// shows the exact stitch (the issue allows a draft while dragging if the release is exact).
+TEST_F(EditorWindow, a_drag_on_a_large_texture_shows_a_draft_and_the_release_is_exact) {
+    test::TempDir tmp;
+    const std::string project = test::make_scaled_sample(tmp.path(), 2560);
+    ASSERT_NE(project, "");
+    ASSERT_EQ(editor_->open(project), "");
+    frame();
+    editor::Document& doc = editor_->document();
+    ASSERT_GT(doc.draft_scale(), 1);
+    editor_->select(0);
+    frame();
+    const std::vector<std::uint8_t> before =
+        engine::read_texture(editor_->renderer().texture_of(0), 2560, 2560).pixels;
+    const auto g =
+        editor::gizmo_geometry(editor::GizmoMode::Translate, box(0), editor_->gizmo_view());
+    ASSERT_TRUE(g.has_value());
+    const glm::vec2 grab = window(g->centre + 0.7f * (g->ends[0] - g->centre));
+    const glm::vec3 start = box(0).center;
+    move(grab);
+    press(ImGuiMouseButton_Left);
+    bool drafted = false;
+    for (int i = 1; i <= 6; ++i) {
+        move(grab + glm::vec2(4.0f * static_cast<float>(i), 0.0f));
+        drafted |= editor_->stats().draft;
+        EXPECT_TRUE(editor_->renderer().has_draft(0));
+    }
+    EXPECT_TRUE(drafted);
+    // The exact texture is not touched while the draft is shown.
+    EXPECT_TRUE(engine::read_texture(editor_->renderer().texture_of(0), 2560, 2560).pixels ==
+                before);
+    release(ImGuiMouseButton_Left);
+    EXPECT_FALSE(editor_->stats().draft);
+    EXPECT_FALSE(editor_->renderer().has_draft(0));
+    EXPECT_NE(box(0).center, start);
+    // Released: the GL texture is the exact stitch of where the drag ended.
+    std::vector<Image> images = doc.source_images();
+    std::vector<StitchLayer> layers;
+    std::vector<std::unique_ptr<DetailPyramid>> pyramids;
+    for (const io::ProjectStitch& s : doc.project().stitches) {
+        pyramids.push_back(std::make_unique<DetailPyramid>());
+        ASSERT_EQ(prepare_detail(doc.detail_of(s).image, true, pyramids.back().get()), "");
+        layers.push_back({pyramids.back().get(), s.box, s.options});
+    }
+    Stitcher fresh(doc.scene());
+    fresh.apply(images, layers);
+    const std::vector<std::uint8_t> expected =
+        engine::to_display_rgba8(images[0], Rect{0, 0, images[0].width, images[0].height});
+    EXPECT_TRUE(engine::read_texture(editor_->renderer().texture_of(0), 2560, 2560).pixels ==
+                expected);
+    EXPECT_FALSE(before == expected);
 }
 
 TEST_F(EditorWindow, dropped_files_open_or_become_stitches_and_bad_ones_are_reported) {
@@ -462,7 +523,8 @@ TEST_F(EditorWindow, export_writes_what_bake_writes_and_save_round_trips) {
 
     app::ExitCode code = app::kExitOk;
     std::vector<std::string> written;
-    ASSERT_EQ(editor_->document().export_textures(tmp.path() + "/export", false, &code, &written), "");
+    ASSERT_EQ(editor_->document().export_textures(tmp.path() + "/export", false, &code, &written),
+              "");
     ASSERT_FALSE(written.empty());
     app::BakeResult baked;
     app::BakeOptions options;

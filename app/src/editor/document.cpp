@@ -1,6 +1,8 @@
 #include "editor/document.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 
 #include "texstitch/io/files.h"
@@ -16,6 +18,25 @@ std::string absolute_dir_of(const std::string& path) {
     fs::path p = fs::absolute(path, ec);
     if (ec) p = fs::path(path);
     return p.lexically_normal().parent_path().string();
+}
+
+// `image` reduced by `scale` to `size`, taking one texel per block (a draft needs no filtering).
+Image reduce(const Image& image, int scale, ImageSize size) {
+    Image out = image;
+    out.width = size.width;
+    out.height = size.height;
+    const std::size_t px = pixel_bytes(image);
+    out.pixels.resize(static_cast<std::size_t>(size.width) * size.height * px);
+    for (int y = 0; y < size.height; ++y) {
+        const int sy = std::min(y * scale + scale / 2, image.height - 1);
+        for (int x = 0; x < size.width; ++x) {
+            const int sx = std::min(x * scale + scale / 2, image.width - 1);
+            std::memcpy(
+                out.pixels.data() + (static_cast<std::size_t>(y) * size.width + x) * px,
+                image.pixels.data() + (static_cast<std::size_t>(sy) * image.width + sx) * px, px);
+        }
+    }
+    return out;
 }
 
 }  // namespace
@@ -58,11 +79,36 @@ std::string Document::open(const std::string& path, std::vector<std::string>* wa
         err = io::read_model_image(*model, i, &sources[i], &info);
         if (!err.empty()) return err;
     }
+    // The draft for drags on large textures: every image reduced by one scale (nearest).
+    int largest = 0;
+    for (const ImageSize& size : model->scene.image_sizes)
+        largest = std::max({largest, size.width, size.height});
+    const int scale = largest > kDraftThreshold ? (largest + kDraftSize - 1) / kDraftSize : 1;
+    std::unique_ptr<Stitcher> draft_stitcher;
+    std::unique_ptr<LivePreview> draft;
+    if (scale > 1) {
+        Scene reduced = model->scene;
+        std::vector<Image> small(sources.size());
+        for (std::size_t i = 0; i < sources.size(); ++i) {
+            ImageSize& size = reduced.image_sizes[i];
+            size = {std::max(1, (size.width + scale - 1) / scale),
+                    std::max(1, (size.height + scale - 1) / scale)};
+            if (sources[i].pixels.empty()) continue;
+            small[i] = reduce(sources[i], scale, size);
+        }
+        draft_stitcher = std::make_unique<Stitcher>(reduced);
+        draft = std::make_unique<LivePreview>(*draft_stitcher, std::move(small));
+    }
     // Everything read: replace the document.
     preview_.reset();
+    draft_.reset();
     stitcher_ = std::make_unique<Stitcher>(model->scene);
     model_ = std::move(model);
     preview_ = std::make_unique<LivePreview>(*stitcher_, std::move(sources));
+    draft_stitcher_ = std::move(draft_stitcher);
+    draft_ = std::move(draft);
+    draft_scale_ = scale;
+    drafted_revision_ = 0;
     history_ = std::make_unique<History<io::Project>>(project);
     project_path_ = project_path;
     saved_json_ = project_path.empty() ? std::string() : io::project_to_json(project);
@@ -149,24 +195,23 @@ std::string Document::add_stitch(const std::string& image_path, const Box& box, 
     return {};
 }
 
-bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
-    if (!loaded() || previewed_revision_ == revision_) return false;
-    previewed_revision_ = revision_;
+std::vector<StitchLayer> Document::collect_layers(std::vector<int>* owners,
+                                                  std::map<int, std::string>* errors) {
     const io::Project& p = project();
     std::vector<StitchLayer> layers;
-    report_stitches_.clear();
-    stitch_errors_.clear();
+    owners->clear();
+    errors->clear();
     for (std::size_t i = 0; i < p.stitches.size(); ++i) {
         const io::ProjectStitch& s = p.stitches[i];
         if (!s.visible) continue;
         const LoadedDetail& d = detail_of(s);
         if (!d.error.empty()) {
-            stitch_errors_[static_cast<int>(i)] = d.error;
+            (*errors)[static_cast<int>(i)] = d.error;
             continue;
         }
         const std::string bad = validate_layer(s.box, s.options);
         if (!bad.empty()) {
-            stitch_errors_[static_cast<int>(i)] = bad;
+            (*errors)[static_cast<int>(i)] = bad;
             continue;
         }
         StitchLayer layer;
@@ -174,13 +219,39 @@ bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
         layer.box = s.box;
         layer.options = s.options;
         layers.push_back(layer);
-        report_stitches_.push_back(static_cast<int>(i));
+        owners->push_back(static_cast<int>(i));
     }
+    return layers;
+}
+
+bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
+    if (!loaded() || previewed_revision_ == revision_) return false;
+    previewed_revision_ = revision_;
+    const std::vector<StitchLayer> layers = collect_layers(&report_stitches_, &stitch_errors_);
     const auto t0 = std::chrono::steady_clock::now();
     report_ = preview_->update(layers, dirty);
     last_stitch_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return true;
+}
+
+bool Document::update_draft(std::vector<std::pair<int, Rect>>* dirty) {
+    if (!draft_ || drafted_revision_ == revision_) return false;
+    drafted_revision_ = revision_;
+    // The panels keep showing the last exact stitch's report, owners and errors.
+    std::vector<int> owners;
+    std::map<int, std::string> errors;
+    const std::vector<StitchLayer> layers = collect_layers(&owners, &errors);
+    const auto t0 = std::chrono::steady_clock::now();
+    draft_->update(layers, dirty);
+    last_draft_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return true;
+}
+
+const std::vector<Image>& Document::draft_images() const {
+    static const std::vector<Image> none;
+    return draft_ ? draft_->images() : none;
 }
 
 std::string Document::save(const std::string& path) {

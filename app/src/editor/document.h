@@ -79,6 +79,18 @@ class Document {
     const std::map<int, std::string>& stitch_errors() const { return stitch_errors_; }
     double last_stitch_ms() const { return last_stitch_ms_; }
 
+    // The draft preview for drags on large textures (the issue allows a reduced-resolution
+    // preview while dragging, provided the result on release is exact): the same stack stitched
+    // into copies of the textures reduced by draft_scale() (at most kDraftSize across). Only
+    // when some texture is larger than kDraftThreshold; draft_scale() is 1 otherwise.
+    static constexpr int kDraftThreshold = 2048, kDraftSize = 1024;
+    int draft_scale() const { return draft_scale_; }
+    // Like update_preview, into the draft; `dirty` receives rects of the draft images.
+    bool update_draft(std::vector<std::pair<int, Rect>>* dirty);
+    double last_draft_ms() const { return last_draft_ms_; }
+    // The draft's images (empty when there is no draft), each reduced by draft_scale().
+    const std::vector<Image>& draft_images() const;
+
     // Writes the project (atomically). Saving under a new path rewrites its relative paths.
     std::string save(const std::string& path);
     // Bakes the current project into `out_dir` with the same pipeline as `texstitch bake`, so
@@ -93,6 +105,15 @@ class Document {
     std::unique_ptr<History<io::Project>> history_;
     std::unique_ptr<Stitcher> stitcher_;
     std::unique_ptr<LivePreview> preview_;
+    // The draft: its own stitcher over the scene with reduced image sizes, and its preview.
+    std::unique_ptr<Stitcher> draft_stitcher_;
+    std::unique_ptr<LivePreview> draft_;
+    int draft_scale_ = 1;
+    std::uint64_t drafted_revision_ = 0;
+    // The visible, appliable stitches as layers (errors recorded per stitch), for either preview.
+    std::vector<StitchLayer> collect_layers(std::vector<int>* owners,
+                                            std::map<int, std::string>* errors);
+    double last_draft_ms_ = 0.0;
     std::map<std::string, std::unique_ptr<LoadedDetail>> details_;
     std::string project_path_;
     std::string saved_json_;

@@ -36,8 +36,8 @@ double ms_since(Clock::time_point t0) {
 // GLFW key codes (ImGui's GLFW backend indexes io.KeysDown with them).
 constexpr int kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258, kKeyBackspace = 259,
               kKeyDelete = 261, kKeyRight = 262, kKeyLeft = 263, kKeyDown = 264, kKeyUp = 265,
-              kKeyPageUp = 266, kKeyPageDown = 267, kKeyHome = 268, kKeyEnd = 269,
-              kKeyInsert = 260, kKeySpace = 32, kKeyKpEnter = 335;
+              kKeyPageUp = 266, kKeyPageDown = 267, kKeyHome = 268, kKeyEnd = 269, kKeyInsert = 260,
+              kKeySpace = 32, kKeyKpEnter = 335;
 
 bool is_image_path(const std::string& path) {
     const std::vector<std::string> exts = FileBrowser::extensions(FileBrowser::Purpose::AddImage);
@@ -267,8 +267,10 @@ std::string Editor::open(const std::string& path) {
                     ? -1
                     : static_cast<int>(document_.project().stitches.size()) - 1;
     frame_model();
-    // Bring the preview up to date now, so that the first frame shows the stitched result.
+    // Bring the preview up to date now, so that the first frame shows the stitched result, and
+    // the draft too, so that the first drag does not pay for its first full stitch.
     upload_preview();
+    document_.update_draft(nullptr);
     info("Opened " + path + " (" + with_commas(document_.stitcher().triangle_count()) +
          " triangles, " + std::to_string(document_.project().stitches.size()) + " stitches)");
     return {};
@@ -302,7 +304,8 @@ GizmoView Editor::gizmo_view() const {
 }
 
 glm::vec2 Editor::view_centre() const {
-    return 0.5f * glm::vec2(static_cast<float>(viewport_.width), static_cast<float>(viewport_.height));
+    return 0.5f *
+           glm::vec2(static_cast<float>(viewport_.width), static_cast<float>(viewport_.height));
 }
 
 std::optional<SurfaceHit> Editor::surface_at(glm::vec2 viewport_px) const {
@@ -328,14 +331,36 @@ int Editor::detail_texture(const io::ProjectStitch& stitch) {
 }
 
 void Editor::upload_preview() {
+    stats_.draft = false;
     std::vector<std::pair<int, Rect>> dirty;
+    // While a drag moves a stitch over large textures, the draft (reduced resolution, drawn from
+    // its own small textures) keeps the view interactive; the first frame after the drag
+    // re-stitches exactly and shows the images' own textures again.
+    const bool dragging = ui_->drag == Ui::Drag::Gizmo || ui_->drag == Ui::Drag::Surface ||
+                          following_ || (active_gesture_ != 0 && ImGui::IsAnyItemActive());
+    if (dragging && document_.draft_scale() > 1) {
+        stats_.restitched = stats_.draft = document_.update_draft(&dirty);
+        if (!stats_.restitched) return;
+        stats_.stitch_ms = document_.last_draft_ms();
+        const auto t1 = Clock::now();
+        std::map<int, std::vector<Rect>> per_image;
+        for (const auto& [image, rect] : dirty) per_image[image].push_back(rect);
+        for (const auto& [image, rects] : per_image)
+            renderer_->update_draft(
+                image, document_.draft_images()[static_cast<std::size_t>(image)], rects);
+        stats_.upload_ms = ms_since(t1);
+        return;
+    }
     stats_.restitched = document_.update_preview(&dirty);
+    renderer_->clear_drafts();
     if (!stats_.restitched) return;
     stats_.stitch_ms = document_.last_stitch_ms();
     const auto t1 = Clock::now();
-    for (const auto& [image, rect] : dirty)
+    std::map<int, std::vector<Rect>> per_image;  // one mipmap rebuild per texture
+    for (const auto& [image, rect] : dirty) per_image[image].push_back(rect);
+    for (const auto& [image, rects] : per_image)
         renderer_->update_image(image, document_.preview_images()[static_cast<std::size_t>(image)],
-                                rect);
+                                rects);
     stats_.upload_ms = ms_since(t1);
 }
 
@@ -402,8 +427,7 @@ void Editor::do_save(const std::string& path) {
 void Editor::do_export(const std::string& folder, bool allow_source_dir) {
     app::ExitCode code = app::kExitOk;
     std::vector<std::string> written;
-    const std::string err =
-        document_.export_textures(folder, allow_source_dir, &code, &written);
+    const std::string err = document_.export_textures(folder, allow_source_dir, &code, &written);
     if (!err.empty()) {
         if (code == app::kExitUsage && !allow_source_dir) {
             ui_->ask_source_dir = true;
@@ -459,9 +483,9 @@ void Editor::add_stitch_at_view_centre(const std::string& image) {
         error(err);
         return;
     }
-    const float aspect =
-        header.height > 0 ? static_cast<float>(header.width) / static_cast<float>(header.height)
-                          : 1.0f;
+    const float aspect = header.height > 0
+                             ? static_cast<float>(header.width) / static_cast<float>(header.height)
+                             : 1.0f;
     const GizmoView gv = gizmo_view();
     const auto hit = surface_at(view_centre());
     const float distance = hit ? hit->distance : camera_.distance;
@@ -528,8 +552,9 @@ void Editor::start_follow() {
     ui_->follow_pushed = false;
     active_gesture_ = 0;
     update_follow();
-    info("Camera-follow: orbit, pan and zoom to aim the cube; click, C or Enter drops it, Esc "
-         "cancels");
+    info(
+        "Camera-follow: orbit, pan and zoom to aim the cube; click, C or Enter drops it, Esc "
+        "cancels");
 }
 
 void Editor::update_follow() {
@@ -638,9 +663,9 @@ void Editor::frame() {
 
 namespace {
 
-constexpr ImGuiWindowFlags kPanel =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+constexpr ImGuiWindowFlags kPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
 
 void place(float x, float y, float w, float h) {
     ImGui::SetNextWindowPos(ImVec2(x, y));
@@ -686,8 +711,10 @@ void Editor::menu_bar() {
         ImGui::MenuItem("Grid", "G", &view_.grid);
         if (ImGui::BeginMenu("Background")) {
             const char* names[] = {"Dark grey", "Mid grey", "Light grey", "Black", "White"};
-            const glm::vec3 colours[] = {{0.20f, 0.21f, 0.23f}, {0.45f, 0.45f, 0.46f},
-                                         {0.75f, 0.75f, 0.76f}, {0.0f, 0.0f, 0.0f},
+            const glm::vec3 colours[] = {{0.20f, 0.21f, 0.23f},
+                                         {0.45f, 0.45f, 0.46f},
+                                         {0.75f, 0.75f, 0.76f},
+                                         {0.0f, 0.0f, 0.0f},
                                          {1.0f, 1.0f, 1.0f}};
             for (int i = 0; i < 5; ++i) {
                 if (ImGui::MenuItem(names[i], nullptr, ui_->background == i)) {
@@ -738,7 +765,8 @@ void Editor::layers_panel() {
         return;
     }
     const io::Project& project = document_.project();
-    if (ImGui::Button("Add...")) ui_->browser.open(FileBrowser::Purpose::AddImage, project.directory);
+    if (ImGui::Button("Add..."))
+        ui_->browser.open(FileBrowser::Purpose::AddImage, project.directory);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new stitch from an image file (Ctrl+I)");
     ImGui::SameLine();
     const bool has = selected_ >= 0;
@@ -778,8 +806,9 @@ void Editor::layers_panel() {
         ImGui::PopID();
     }
     if (project.stitches.empty())
-        ImGui::TextWrapped("No stitches yet. Add one from an image, or drop an image on the "
-                           "viewport.");
+        ImGui::TextWrapped(
+            "No stitches yet. Add one from an image, or drop an image on the "
+            "viewport.");
     ImGui::EndChild();
     ImGui::End();
 }
@@ -834,12 +863,13 @@ void Editor::stitch_panel() {
         track(ImGui::Checkbox("Occlusion", &s.options.occlusion));
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("Stamp only the first surface along the projection");
-        track(ImGui::SliderFloat("Fade from", &s.options.angle_fade_start, 0.0f, 180.0f,
-                                 "%.0f deg"));
+        track(
+            ImGui::SliderFloat("Fade from", &s.options.angle_fade_start, 0.0f, 180.0f, "%.0f deg"));
         track(ImGui::SliderFloat("Fade to", &s.options.angle_fade_end, 0.0f, 180.0f, "%.0f deg"));
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("Angle fade between the surface and the projection; off when "
-                              "'from' >= 'to'");
+            ImGui::SetTooltip(
+                "Angle fade between the surface and the projection; off when "
+                "'from' >= 'to'");
         track(ImGui::SliderFloat("Depth fade", &s.options.depth_fade, 0.0f, 1.0f, "%.2f"));
         bool fill = s.options.padding == kPaddingFill;
         int padding = fill ? 16 : s.options.padding;
@@ -883,8 +913,9 @@ void Editor::stitch_panel() {
         ImGui::Checkbox("Keep aspect", &keep);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Width and height change together");
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-        ImGui::TextWrapped("Drag on the model to place the box; W, E, R switch the handles; C "
-                           "makes it follow the camera.");
+        ImGui::TextWrapped(
+            "Drag on the model to place the box; W, E, R switch the handles; C "
+            "makes it follow the camera.");
         ImGui::PopStyleColor();
     }
     ImGui::PopItemWidth();
@@ -1009,18 +1040,20 @@ void Editor::texture_panel() {
             }
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) ||
                 ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
-                ui_->texture_centre -= glm::vec2(io.MouseDelta.x / size.x,
-                                                 io.MouseDelta.y / (size.y - 2.0f)) *
-                                       2.0f * extent;
+                ui_->texture_centre -=
+                    glm::vec2(io.MouseDelta.x / size.x, io.MouseDelta.y / (size.y - 2.0f)) * 2.0f *
+                    extent;
             }
             const ImageSize sz =
                 ui_->texture_image >= 0
                     ? document_.scene().image_sizes[static_cast<std::size_t>(ui_->texture_image)]
                     : ImageSize{};
-            ImGui::SetTooltip("uv %.3f, %.3f   texel %d, %d\nwheel zooms, middle or right drag "
-                              "pans",
-                              static_cast<double>(uv.x), static_cast<double>(uv.y), static_cast<int>(std::floor(uv.x * sz.width)),
-                              static_cast<int>(std::floor(uv.y * sz.height)));
+            ImGui::SetTooltip(
+                "uv %.3f, %.3f   texel %d, %d\nwheel zooms, middle or right drag "
+                "pans",
+                static_cast<double>(uv.x), static_cast<double>(uv.y),
+                static_cast<int>(std::floor(uv.x * sz.width)),
+                static_cast<int>(std::floor(uv.y * sz.height)));
         }
     }
     ImGui::End();
@@ -1108,8 +1141,9 @@ void Editor::status_bar() {
     std::string right;
     if (document_.loaded()) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "%s triangles  |  %zu stitches  |  stitch %.1f ms  |  "
-                                       "frame %.1f ms",
+        std::snprintf(buf, sizeof buf,
+                      "%s triangles  |  %zu stitches  |  stitch %.1f ms  |  "
+                      "frame %.1f ms",
                       with_commas(document_.stitcher().triangle_count()).c_str(),
                       document_.project().stitches.size(), document_.last_stitch_ms(),
                       stats_.frame_ms);
@@ -1137,7 +1171,8 @@ void Editor::viewport_window() {
     viewport_.y = static_cast<int>(l.menu);
     viewport_.width = std::max(1, static_cast<int>(l.width - l.right - l.left));
     viewport_.height = std::max(1, static_cast<int>(l.height - l.status - l.menu));
-    place(l.left, l.menu, static_cast<float>(viewport_.width), static_cast<float>(viewport_.height));
+    place(l.left, l.menu, static_cast<float>(viewport_.width),
+          static_cast<float>(viewport_.height));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::Begin("##viewport", nullptr,
                  kPanel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBackground |
@@ -1146,18 +1181,18 @@ void Editor::viewport_window() {
     const ImVec2 origin(l.left, l.menu);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     ImGui::SetCursorScreenPos(origin);
-    ImGui::InvisibleButton("##view",
-                           ImVec2(static_cast<float>(viewport_.width),
-                                  static_cast<float>(viewport_.height)),
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
-                               ImGuiButtonFlags_MouseButtonRight);
+    ImGui::InvisibleButton(
+        "##view", ImVec2(static_cast<float>(viewport_.width), static_cast<float>(viewport_.height)),
+        ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
+            ImGuiButtonFlags_MouseButtonRight);
     const bool hovered = ImGui::IsItemHovered();
     const bool active = ImGui::IsItemActive();
     ImGuiIO& io = ImGui::GetIO();
     const glm::vec2 mouse(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
     if (!document_.loaded()) {
-        const char* hint = "Drop a model (.gltf, .glb, .obj) or a project (.json) here,\nor use "
-                           "File > Open.";
+        const char* hint =
+            "Drop a model (.gltf, .glb, .obj) or a project (.json) here,\nor use "
+            "File > Open.";
         const ImVec2 ts = ImGui::CalcTextSize(hint);
         draw->AddText(ImVec2(origin.x + (static_cast<float>(viewport_.width) - ts.x) * 0.5f,
                              origin.y + (static_cast<float>(viewport_.height) - ts.y) * 0.5f),
@@ -1175,8 +1210,8 @@ void Editor::viewport_window() {
     // Navigation and placing.
     if (hovered && io.MouseWheel != 0.0f) camera_.zoom(std::pow(0.9f, io.MouseWheel));
     if (hovered && ui_->drag == Ui::Drag::None) {
-        ui_->hot = sel && !following_ ? gizmo_hit(gizmo_mode_, sel->box, gv, mouse)
-                                      : GizmoHandle::None;
+        ui_->hot =
+            sel && !following_ ? gizmo_hit(gizmo_mode_, sel->box, gv, mouse) : GizmoHandle::None;
         if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
             ui_->drag = (io.KeyShift || io.KeyAlt) ? Ui::Drag::Pan : Ui::Drag::Orbit;
         } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) && io.KeyAlt) {
@@ -1244,8 +1279,7 @@ void Editor::viewport_window() {
         if (const auto g = gizmo_geometry(gizmo_mode_, box, gv)) {
             const ImVec2 o = origin;
             auto P = [&](glm::vec2 p) { return ImVec2(o.x + p.x, o.y + p.y); };
-            const GizmoHandle active_handle =
-                ui_->gizmo ? ui_->gizmo->handle() : ui_->hot;
+            const GizmoHandle active_handle = ui_->gizmo ? ui_->gizmo->handle() : ui_->hot;
             for (int a = 0; a < 3; ++a) {
                 const bool hot =
                     active_handle == static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::X) + a);
@@ -1271,9 +1305,9 @@ void Editor::viewport_window() {
             }
             if (gizmo_mode_ != GizmoMode::Rotate) {
                 const bool hot = active_handle == GizmoHandle::Centre;
-                draw->AddCircleFilled(P(g->centre), 6.0f,
-                                      hot ? IM_COL32(255, 220, 60, 255)
-                                          : IM_COL32(230, 230, 230, 220));
+                draw->AddCircleFilled(
+                    P(g->centre), 6.0f,
+                    hot ? IM_COL32(255, 220, 60, 255) : IM_COL32(230, 230, 230, 220));
             }
         }
     }
@@ -1301,7 +1335,8 @@ void Editor::viewport_window() {
             if (it != owners.end()) {
                 const StitchReport& r =
                     document_.report().stitches[static_cast<std::size_t>(it - owners.begin())];
-                for (const Warning& w : r.warnings) line(IM_COL32(255, 205, 90, 255), "! " + w.message);
+                for (const Warning& w : r.warnings)
+                    line(IM_COL32(255, 205, 90, 255), "! " + w.message);
             }
         }
     }
@@ -1366,8 +1401,9 @@ void Editor::modals() {
                                ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::PushTextWrapPos(520.0f);
         ImGui::TextUnformatted(ui_->source_dir_message.c_str());
-        ImGui::TextUnformatted("Writing there replaces the model's own texture files. The "
-                               "originals cannot be recovered from texstitch.");
+        ImGui::TextUnformatted(
+            "Writing there replaces the model's own texture files. The "
+            "originals cannot be recovered from texstitch.");
         ImGui::PopTextWrapPos();
         if (ImGui::Button("Overwrite the sources", ImVec2(200, 0))) {
             ImGui::CloseCurrentPopup();

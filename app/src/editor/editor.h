@@ -33,6 +33,7 @@ struct FrameStats {
     double stitch_ms = 0.0;  // the incremental re-stitch, when one ran
     double upload_ms = 0.0;  // texel conversion and glTexSubImage2D of the changed rects
     bool restitched = false;
+    bool draft = false;  // the re-stitch was the reduced-resolution draft of a drag
 };
 
 class Editor {

@@ -48,9 +48,16 @@ class Renderer {
     // unused images). Images sampled by a data channel (normal, metallic-roughness, occlusion)
     // are uploaded as raw values, colour images as sRGB.
     void set_scene(const Scene& scene, const std::vector<Image>& images);
-    // Re-uploads texels of one image (after a stitch), only inside `dirty`.
+    // Re-uploads texels of one image (after a stitch), only inside `dirty`, then its mipmaps.
     void update_image(int image, const Image& pixels, const Rect& dirty);
-    // The GL texture name of an image (0 if not uploaded), for showing it in the UI.
+    void update_image(int image, const Image& pixels, const std::vector<Rect>& dirty);
+    // Drafts: while one is set, image `image` is drawn (in the viewport and the texture view)
+    // from `draft`, a reduced copy, uploaded whole the first time and then only inside `dirty`
+    // (rects of the draft). clear_drafts() shows the images' own textures again.
+    void update_draft(int image, const Image& draft, const std::vector<Rect>& dirty);
+    void clear_drafts();
+    bool has_draft(int image) const;
+    // The GL texture name of an image (0 if not uploaded; never its draft).
     unsigned texture_of(int image) const;
     bool is_data_image(int image) const;
 
@@ -94,5 +101,8 @@ Image read_texture(unsigned texture, int width, int height);
 // values are kept as they are (normal maps and other data).
 std::vector<std::uint8_t> to_display_rgba8(const Image& image, const Rect& rect,
                                            bool as_data = false);
+// The same into a caller's buffer (grown when too small; the first rect's bytes come first).
+void to_display_rgba8(const Image& image, const Rect& rect, bool as_data,
+                      std::vector<std::uint8_t>* out);
 
 }  // namespace texstitch::engine
