@@ -13,6 +13,7 @@
 #include "bake.h"
 #include "support/image_compare.h"
 #include "support/osmesa_context.h"
+#include "support/scenes.h"
 #include "texstitch/engine/renderer.h"
 #include "texstitch/io/image_io.h"
 #include "texstitch/io/model.h"
@@ -131,6 +132,67 @@ TEST(engine_viewport, preview_texture_equals_the_stitch_output) {
         test::compare_with_baseline(shot, kBaselines + "/viewport_cesium_man_stitched_back.png",
                                     kOutput, "viewport_cesium_man_stitched_back", 5, 0.001);
     EXPECT_TRUE(r.ok) << r.message;
+}
+
+// Normal maps under the viewport's lighting, analytically: a unit quad facing the camera, white,
+// with a constant tangent-space normal map. The centre pixel must show the key + fill shading of
+// the normal carried into the world through T = +u, B = up the image (glTF: -v), N: a flat map
+// changes nothing, +X tilts towards +u, +Y towards the image's top, and a mirrored island (u
+// running the other way) tilts the other way. Unlit, the normal map changes nothing.
+TEST(engine_viewport, normal_maps_bend_the_lighting_as_the_tangent_frame_says) {
+    test::OffscreenContext ctx(kWidth, kHeight);
+    REQUIRE_GL(ctx);
+    auto encode = [](float v) {
+        return static_cast<std::uint8_t>(std::lround((v + 1.0f) * 127.5f));
+    };
+    auto decode = [](std::uint8_t b) { return static_cast<float>(b) / 255.0f * 2.0f - 1.0f; };
+    auto shade = [&](glm::vec3 tangent_normal, bool mirrored, bool with_map, bool lit) {
+        Primitive quad = test::unit_quad();
+        quad.normals.assign(quad.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+        if (mirrored)
+            for (glm::vec2& uv : quad.uv_sets[0]) uv.x = 1.0f - uv.x;
+        Scene scene = test::scene_of({quad}, 4, 4);
+        scene.image_sizes.push_back({4, 4});
+        if (with_map) scene.materials[0].channels[static_cast<int>(Channel::Normal)].image = 1;
+        std::vector<Image> images = {
+            test::solid_image(4, 4, 255, 255, 255),
+            test::solid_image(4, 4, encode(tangent_normal.x), encode(tangent_normal.y),
+                              encode(tangent_normal.z))};
+        images[1].encoding = Encoding::Linear;
+        engine::Renderer renderer;
+        EXPECT_EQ(renderer.init(), "");
+        renderer.set_scene(scene, images);
+        engine::OrbitCamera camera;
+        camera.aspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
+        camera.frame(glm::vec3(-0.5f, -0.5f, 0.0f), glm::vec3(0.5f, 0.5f, 0.0f));
+        engine::ViewSettings view;
+        view.lit = lit;
+        renderer.draw(camera, kWidth, kHeight, view);
+        const Image shot = engine::read_framebuffer(kWidth, kHeight);
+        return static_cast<int>(
+            shot.pixels[(static_cast<std::size_t>(kHeight / 2) * kWidth + kWidth / 2) * 4]);
+    };
+    // mesh.frag's lighting at the centre, where the eye is straight in front (+Z).
+    auto expected = [&](glm::vec3 tangent_normal, float t_sign) {
+        const glm::vec3 m(decode(encode(tangent_normal.x)), decode(encode(tangent_normal.y)),
+                          decode(encode(tangent_normal.z)));
+        const glm::vec3 n = glm::normalize(glm::vec3(t_sign * m.x, m.y, m.z));
+        const glm::vec3 key = glm::normalize(glm::vec3(0.3f, 0.6f, 1.2f));
+        const float l = 0.25f * (0.5f + 0.5f * n.y) + 0.85f * std::max(glm::dot(n, key), 0.0f);
+        const float c = std::clamp(l, 0.0f, 1.0f);
+        const float e = c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+        return static_cast<int>(std::lround(e * 255.0f));
+    };
+    const glm::vec3 flat(0.0f, 0.0f, 1.0f), right(0.6f, 0.0f, 0.8f), up(0.0f, 0.6f, 0.8f);
+    EXPECT_NEAR(shade(flat, false, false, true), expected(flat, 1.0f), 2);
+    EXPECT_NEAR(shade(flat, false, true, true), shade(flat, false, false, true), 2);
+    EXPECT_NEAR(shade(right, false, true, true), expected(right, 1.0f), 2);
+    EXPECT_NEAR(shade(up, false, true, true), expected(up, 1.0f), 2);
+    EXPECT_NEAR(shade(right, true, true, true), expected(right, -1.0f), 2);
+    // The three tilts really are different pictures, and unlit ignores the map.
+    EXPECT_GT(std::abs(expected(right, 1.0f) - expected(right, -1.0f)), 10);
+    EXPECT_GT(std::abs(expected(up, 1.0f) - expected(flat, 1.0f)), 10);
+    EXPECT_EQ(shade(right, false, true, false), shade(flat, false, false, false));
 }
 
 TEST(engine_camera, orbit_pan_zoom_and_frame) {
