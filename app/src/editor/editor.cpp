@@ -39,6 +39,13 @@ constexpr int kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258, kKeyBackspace = 
               kKeyPageUp = 266, kKeyPageDown = 267, kKeyHome = 268, kKeyEnd = 269, kKeyInsert = 260,
               kKeySpace = 32, kKeyKpEnter = 335;
 
+// Dirty rects grouped per image, so that each texture is uploaded (and its mipmaps rebuilt) once.
+std::map<int, std::vector<Rect>> by_image(const std::vector<std::pair<int, Rect>>& dirty) {
+    std::map<int, std::vector<Rect>> out;
+    for (const auto& [image, rect] : dirty) out[image].push_back(rect);
+    return out;
+}
+
 bool is_image_path(const std::string& path) {
     const std::vector<std::string> exts = FileBrowser::extensions(FileBrowser::Purpose::AddImage);
     return std::find(exts.begin(), exts.end(), io::lower_extension(path)) != exts.end();
@@ -343,9 +350,7 @@ void Editor::upload_preview() {
         if (!stats_.restitched) return;
         stats_.stitch_ms = document_.last_draft_ms();
         const auto t1 = Clock::now();
-        std::map<int, std::vector<Rect>> per_image;
-        for (const auto& [image, rect] : dirty) per_image[image].push_back(rect);
-        for (const auto& [image, rects] : per_image)
+        for (const auto& [image, rects] : by_image(dirty))
             renderer_->update_draft(
                 image, document_.draft_images()[static_cast<std::size_t>(image)], rects);
         stats_.upload_ms = ms_since(t1);
@@ -356,9 +361,7 @@ void Editor::upload_preview() {
     if (!stats_.restitched) return;
     stats_.stitch_ms = document_.last_stitch_ms();
     const auto t1 = Clock::now();
-    std::map<int, std::vector<Rect>> per_image;  // one mipmap rebuild per texture
-    for (const auto& [image, rect] : dirty) per_image[image].push_back(rect);
-    for (const auto& [image, rects] : per_image)
+    for (const auto& [image, rects] : by_image(dirty))
         renderer_->update_image(image, document_.preview_images()[static_cast<std::size_t>(image)],
                                 rects);
     stats_.upload_ms = ms_since(t1);
