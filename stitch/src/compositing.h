@@ -7,6 +7,7 @@
 #pragma once
 
 #include "pixel_codec.h"
+#include "texstitch/tangents.h"
 #include "texstitch/types.h"
 
 namespace texstitch::detail {
@@ -23,6 +24,10 @@ inline float blend_channel(BlendMode mode, float dst, float src) {
             return dst <= 0.5f ? 2.0f * dst * src : 1.0f - 2.0f * (1.0f - dst) * (1.0f - src);
         case BlendMode::Add:
             return dst + src;
+        case BlendMode::Max:
+            return dst > src ? dst : src;
+        case BlendMode::Min:
+            return dst < src ? dst : src;
     }
     return src;
 }
@@ -97,6 +102,108 @@ TEXSTITCH_INLINE bool composite_texel(typename TexelCodec<T>::Stored* texel, int
         const float dst = Codec::load(texel[c], srgb);
         texel[c] = Codec::store(dst + (blend_channel(mode, dst, src[c] * inv) - dst) * a, srgb);
     }
+    return true;
+}
+
+// Data channels written one component at a time: routes[k] = {target component, detail
+// component} (metallicRoughness: roughness into G, metallic into B; occlusion into R), the others
+// left alone. Values are linear; `src` is premultiplied.
+struct DataRoute {
+    int count = 0;
+    int dst[4] = {0, 0, 0, 0};
+    int src[4] = {0, 0, 0, 0};
+};
+
+template <PixelType T>
+TEXSTITCH_INLINE bool composite_data(typename TexelCodec<T>::Stored* texel, const DataRoute& route,
+                                     BlendMode mode, const glm::vec4& src, float coverage) {
+    using Codec = TexelCodec<T>;
+    const float a = src.a * coverage;
+    if (!(a > 0.0f)) return false;
+    const float inv = 1.0f / src.a;
+    for (int k = 0; k < route.count; ++k) {
+        const float value = src[route.src[k]] * inv;
+        const float dst = Codec::load(texel[route.dst[k]], false);
+        texel[route.dst[k]] =
+            Codec::store(dst + (blend_channel(mode, dst, value) - dst) * a, false);
+    }
+    return true;
+}
+
+// Reoriented normal mapping (Barre-Brisebois and Hill, 2012): `detail` (unit, in the mesh's
+// tangent space, relative to the interpolated surface normal) rotated so that its +Z follows
+// `base` (unit, the normal the target already holds). Exact for unit inputs.
+inline glm::vec3 reorient_normal(const glm::vec3& base, const glm::vec3& detail) {
+    const glm::vec3 t(base.x, base.y, base.z + 1.0f);
+    if (!(t.z > 1e-6f)) return base;  // the base points straight into the surface
+    const glm::vec3 u(-detail.x, -detail.y, detail.z);
+    return t * (glm::dot(t, u) / t.z) - u;
+}
+
+// The unit normal a premultiplied normal-detail sample holds (detail tangent space: +X the image's
+// right, +Y its up, +Z out of the surface). Components within 1e-4 of zero are zero: the 16-bit
+// pyramid cannot hold 0.5 exactly, and a flat detail must stay exactly flat.
+inline glm::vec3 detail_normal(const glm::vec4& sample) {
+    glm::vec3 d = glm::vec3(sample) * (2.0f / sample.a) - 1.0f;
+    for (int c = 0; c < 3; ++c)
+        if (std::fabs(d[c]) < 1e-4f) d[c] = 0.0f;
+    const float l = glm::length(d);
+    return l > 1e-6f ? d / l : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+// The detail's normal `d` expressed in the mesh's tangent frame at a surface point (all vectors
+// in box space). The detail's frame is rebuilt on the surface: its Z is the surface normal N, its
+// X the box's X axis projected into the tangent plane (the box's Y when X is edge-on), its Y
+// completes a right-handed frame. The mesh frame is N, the tangent t made perpendicular to N, and
+// B = w * cross(N, T). Returns false where the frame is degenerate.
+inline bool detail_in_tangent_space(const glm::vec3& d, const glm::vec3& n, const glm::vec3& t,
+                                    float w, glm::vec3* out) {
+    glm::vec3 N, T, B;
+    if (!tangent_frame(n, t, w, &N, &T, &B)) return false;
+    glm::vec3 xd = glm::vec3(1.0f, 0.0f, 0.0f) - N * N.x;
+    glm::vec3 yd;
+    const float xl = glm::length(xd);
+    if (xl > 1e-3f) {
+        xd /= xl;
+        yd = glm::cross(N, xd);
+    } else {
+        yd = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - N * N.y);
+        xd = glm::cross(yd, N);
+    }
+    const glm::vec3 nb = d.x * xd + d.y * yd + d.z * N;
+    *out = glm::vec3(glm::dot(nb, T), glm::dot(nb, B), glm::dot(nb, N));
+    return true;
+}
+
+// Stamps normal `detail` (unit, mesh tangent space) into the tangent-space normal texel (glTF
+// encoding v * 2 - 1, at least 3 components; alpha untouched): the texel's normal combined with
+// the detail by reoriented normal mapping, then `coverage` blends from the old normal to the
+// combined one. Returns false, writing nothing, when the normal does not change (so a flat
+// detail leaves every byte as it was).
+template <PixelType T>
+TEXSTITCH_INLINE bool composite_normal(typename TexelCodec<T>::Stored* texel,
+                                       const glm::vec3& detail, float coverage) {
+    using Codec = TexelCodec<T>;
+    if (!(coverage > 0.0f)) return false;
+    glm::vec3 old(Codec::load(texel[0], false), Codec::load(texel[1], false),
+                  Codec::load(texel[2], false));
+    old = old * 2.0f - 1.0f;
+    const float ol = glm::length(old);
+    const glm::vec3 base = ol > 1e-6f ? old / ol : glm::vec3(0.0f, 0.0f, 1.0f);
+    glm::vec3 n = reorient_normal(base, detail);
+    if (coverage < 1.0f) n = base + (n - base) * coverage;
+    const float nl = glm::length(n);
+    if (!(nl > 1e-6f)) return false;
+    n /= nl;
+    const glm::vec3 delta = glm::abs(n - base);
+    if (delta.x < 1e-5f && delta.y < 1e-5f && delta.z < 1e-5f) return false;
+    const typename Codec::Stored out[3] = {Codec::store(n.x * 0.5f + 0.5f, false),
+                                           Codec::store(n.y * 0.5f + 0.5f, false),
+                                           Codec::store(n.z * 0.5f + 0.5f, false)};
+    if (out[0] == texel[0] && out[1] == texel[1] && out[2] == texel[2]) return false;
+    texel[0] = out[0];
+    texel[1] = out[1];
+    texel[2] = out[2];
     return true;
 }
 

@@ -2,44 +2,140 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "pixel_codec.h"
 
 namespace texstitch {
 
+DetailPrepare detail_prepare_for(const StitchOptions& o) {
+    DetailPrepare p;
+    const MapKind kind = resolve_map_kind(o.source, o.target);
+    if (o.target == Channel::Normal) {
+        p.values = DetailValues::Normals;
+        p.from_height = kind == MapKind::Height;
+        p.bump_strength = o.bump_strength;
+        p.directx = o.normal_directx;
+    } else {
+        p.values = is_colour_channel(o.target) ? DetailValues::Colour : DetailValues::Data;
+    }
+    return p;
+}
+
 std::string prepare_detail(const Image& img, bool as_colour, DetailPyramid* out) {
-    const std::string problem = validate_image(img);
+    DetailPrepare p;
+    p.values = as_colour ? DetailValues::Colour : DetailValues::Data;
+    return prepare_detail(img, p, out);
+}
+
+namespace {
+
+// Raw values of pixel i as RGBA floats (grey expanded, alpha 1 when absent).
+glm::vec4 read_rgba(const Image& img, std::size_t i, bool decode) {
+    float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    detail::read_pixel(img, i, decode, v);
+    switch (img.channels) {
+        case 1:
+            return {v[0], v[0], v[0], 1.0f};
+        case 2:
+            return {v[0], v[0], v[0], v[1]};
+        case 3:
+            return {v[0], v[1], v[2], 1.0f};
+        default:
+            return {v[0], v[1], v[2], v[3]};
+    }
+}
+
+// A normal-map component as a signed value: integer maps put flat at 128 (or 32768), so a
+// painter's flat colour is exactly flat; float maps use 2v - 1.
+float signed_component(float v, PixelType type) {
+    switch (type) {
+        case PixelType::U8:
+            return std::clamp((std::round(v * 255.0f) - 128.0f) / 127.0f, -1.0f, 1.0f);
+        case PixelType::U16:
+            return std::clamp((std::round(v * 65535.0f) - 32768.0f) / 32767.0f, -1.0f, 1.0f);
+        case PixelType::F32:
+            return std::clamp(v * 2.0f - 1.0f, -1.0f, 1.0f);
+    }
+    return 0.0f;
+}
+
+// Bilinear coverage of `mask` at the centre of detail pixel (x, y) of a w x h detail.
+float mask_at(const Image& mask, int x, int y, int w, int h) {
+    const float mx = (static_cast<float>(x) + 0.5f) / static_cast<float>(w) * mask.width - 0.5f;
+    const float my = (static_cast<float>(y) + 0.5f) / static_cast<float>(h) * mask.height - 0.5f;
+    const float fx = std::clamp(mx, 0.0f, static_cast<float>(mask.width - 1));
+    const float fy = std::clamp(my, 0.0f, static_cast<float>(mask.height - 1));
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+    const int x1 = std::min(x0 + 1, mask.width - 1), y1 = std::min(y0 + 1, mask.height - 1);
+    const int c = (mask.channels == 2 || mask.channels == 4) ? mask.channels - 1 : 0;
+    const auto value = [&](int px, int py) {
+        float v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        detail::read_pixel(mask, static_cast<std::size_t>(py) * mask.width + px, false, v);
+        return v[c];
+    };
+    const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+    const float top = value(x0, y0) + (value(x1, y0) - value(x0, y0)) * tx;
+    const float bottom = value(x0, y1) + (value(x1, y1) - value(x0, y1)) * tx;
+    return std::clamp(top + (bottom - top) * ty, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+std::string prepare_detail(const Image& img, const DetailPrepare& how, DetailPyramid* out) {
+    std::string problem = validate_image(img);
     if (!problem.empty()) return "detail " + problem;
+    if (how.mask && !(problem = validate_image(*how.mask)).empty()) return "mask " + problem;
+    if (!(std::isfinite(how.bump_strength) && how.bump_strength >= 0.0f))
+        return "the bump strength must be a finite number >= 0";
     DetailPyramid d;
-    d.as_colour = as_colour;
-    const bool decode = as_colour && img.encoding == Encoding::SRGB;
+    d.values = how.values;
+    const bool decode = how.values == DetailValues::Colour && img.encoding == Encoding::SRGB;
     const auto quantise = [](const glm::vec4& v) {
         const glm::vec4 c = glm::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f;
         return glm::u16vec4(c);
     };
     // Level 0 from the image; each next level a 2 x 2 box filter of the one before (computed in
     // float from the float level above, so rounding does not accumulate down the chain).
-    std::vector<glm::vec4> level(static_cast<std::size_t>(img.width) * img.height);
-    for (std::size_t i = 0; i < level.size(); ++i) {
-        float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-        detail::read_pixel(img, i, decode, v);
-        glm::vec4 rgba;
-        switch (img.channels) {
-            case 1:
-                rgba = {v[0], v[0], v[0], 1.0f};
-                break;
-            case 2:
-                rgba = {v[0], v[0], v[0], v[1]};
-                break;
-            case 3:
-                rgba = {v[0], v[1], v[2], 1.0f};
-                break;
-            default:
-                rgba = {v[0], v[1], v[2], v[3]};
-                break;
+    const int W = img.width, H = img.height;
+    std::vector<glm::vec4> level(static_cast<std::size_t>(W) * H);
+    std::vector<float> height;
+    if (how.values == DetailValues::Normals && how.from_height) {
+        height.resize(level.size());
+        for (std::size_t i = 0; i < level.size(); ++i) height[i] = read_rgba(img, i, false).r;
+    }
+    // Slope of the height field per unit of height difference between neighbouring pixels, in
+    // units of the stamp's width: white over black is bump_strength percent of the width.
+    const float slope = how.bump_strength * 0.01f * static_cast<float>(W);
+    for (int y = 0; y < H; ++y) {
+        for (int x = 0; x < W; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * W + x;
+            glm::vec4 rgba = read_rgba(img, i, decode);
+            if (how.values == DetailValues::Normals) {
+                glm::vec3 n;
+                if (how.from_height) {
+                    const auto h = [&](int px, int py) {
+                        px = std::clamp(px, 0, W - 1);
+                        py = std::clamp(py, 0, H - 1);
+                        return height[static_cast<std::size_t>(py) * W + px];
+                    };
+                    const float gx = 0.5f * (h(x + 1, y) - h(x - 1, y));
+                    const float gy = 0.5f * (h(x, y + 1) - h(x, y - 1));  // rows run down
+                    n = glm::vec3(-slope * gx, slope * gy, 1.0f);
+                } else {
+                    n = glm::vec3(signed_component(rgba.r, img.type),
+                                  signed_component(rgba.g, img.type),
+                                  signed_component(rgba.b, img.type));
+                    if (how.directx) n.y = -n.y;
+                }
+                const float len = glm::length(n);
+                n = len > 1e-6f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+                rgba = glm::vec4(n * 0.5f + 0.5f, rgba.a);
+            }
+            if (how.mask) rgba.a *= mask_at(*how.mask, x, y, W, H);
+            rgba = glm::clamp(rgba, 0.0f, 1.0f);
+            level[i] = glm::vec4(glm::vec3(rgba) * rgba.a, rgba.a);
         }
-        rgba = glm::clamp(rgba, 0.0f, 1.0f);
-        level[i] = glm::vec4(glm::vec3(rgba) * rgba.a, rgba.a);
     }
     int w = img.width, h = img.height;
     for (;;) {

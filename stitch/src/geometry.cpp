@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "texstitch/tangents.h"
+
 namespace texstitch::detail {
 
 Geometry flatten_scene(const Scene& scene) {
@@ -28,6 +30,9 @@ Geometry flatten_scene(const Scene& scene) {
         g.channels[c].uv.assign(count * 3, glm::vec2(0.0f));
     }
 
+    const bool normal_maps = used[static_cast<int>(Channel::Normal)];
+    if (normal_maps) g.tangents.assign(count * 3, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+
     std::size_t t = 0;
     for (std::size_t pi = 0; pi < scene.primitives.size(); ++pi) {
         const Primitive& prim = scene.primitives[pi];
@@ -36,6 +41,17 @@ Geometry flatten_scene(const Scene& scene) {
                 ? &scene.materials[prim.material]
                 : nullptr;
         const std::size_t n = prim.indices.size() / 3;
+        if (normal_maps && mat && mat->channels[static_cast<int>(Channel::Normal)].image >= 0) {
+            std::vector<glm::vec4> generated;
+            const std::vector<glm::vec4>* tangents = &prim.corner_tangents;
+            if (prim.corner_tangents.size() != n * 3) {
+                generated = generate_corner_tangents(
+                    prim, mat->channels[static_cast<int>(Channel::Normal)].uv_set);
+                tangents = &generated;
+            }
+            if (tangents->size() == n * 3)
+                std::copy(tangents->begin(), tangents->end(), g.tangents.begin() + t * 3);
+        }
         const bool has_normals = prim.normals.size() == prim.positions.size();
         for (std::size_t k = 0; k < n; ++k, ++t) {
             glm::vec3 lo(1e30f), hi(-1e30f);

@@ -13,6 +13,9 @@ struct Geometry {
     std::size_t triangle_count = 0;
     std::vector<glm::vec3> positions;  // 3 per triangle, scene space
     std::vector<glm::vec3> normals;  // 3 per triangle, scene space (geometric if the file has none)
+    // 3 per triangle when some material has a normal map: the primitive's corner tangents, or
+    // tangents generated for the normal map's uv set (tangents.h).
+    std::vector<glm::vec4> tangents;
     std::vector<glm::vec3> tri_min, tri_max;  // scene-space bounds per triangle
     std::vector<FaceRef> faces;               // where each triangle came from
     struct ChannelUv {

@@ -10,12 +10,7 @@ namespace texstitch {
 namespace {
 
 bool same_layer(const StitchLayer& a, const StitchLayer& b) {
-    const StitchOptions &x = a.options, &y = b.options;
-    return a.detail == b.detail && a.box == b.box && x.target == y.target &&
-           x.opacity == y.opacity && x.blend == y.blend && x.facing == y.facing &&
-           x.occlusion == y.occlusion && x.angle_fade_start == y.angle_fade_start &&
-           x.angle_fade_end == y.angle_fade_end && x.depth_fade == y.depth_fade &&
-           x.padding == y.padding;
+    return a.detail == b.detail && a.box == b.box && a.options == b.options;
 }
 
 bool overlaps(const std::vector<std::pair<int, Rect>>& a,

@@ -294,7 +294,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     report.error = validate_layer(layer.box, opt);
     if (report.error.empty() && (!layer.detail || layer.detail->levels.empty()))
         report.error = "the stitch has no detail image";
-    if (report.error.empty() && layer.detail->as_colour != is_colour_channel(opt.target)) {
+    if (report.error.empty() && layer.detail->values != detail_prepare_for(opt).values) {
         report.error = "the detail was prepared for the wrong kind of channel";
     }
     if (!report.error.empty()) return report;
@@ -364,6 +364,14 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             image_order.push_back(image);
     }
 
+    // How the detail lands: colour in linear light, data one component at a time, or normals.
+    enum class Mode { Colour, Data, Normal };
+    const MapKind kind = resolve_map_kind(opt.source, opt.target);
+    const Mode mode = is_colour_channel(opt.target)
+                          ? Mode::Colour
+                          : (opt.target == Channel::Normal ? Mode::Normal : Mode::Data);
+    const bool tangents = mode == Mode::Normal && geo.tangents.size() == geo.triangle_count * 3;
+
     const glm::mat3 rot = frame.box_from_world_rotation;
     const float cos_start = std::cos(glm::radians(opt.angle_fade_start));
     const float cos_end = std::cos(glm::radians(opt.angle_fade_end));
@@ -377,6 +385,43 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
         if (img.width != size.width || img.height != size.height || !validate_image(img).empty()) {
             report.error = image_label(image) + " is not loaded at the size the model declares";
+            return report;
+        }
+        // Data: which components of this image the detail writes, and from which of its own.
+        detail::DataRoute route;
+        const int colours =
+            (img.channels == 2 || img.channels == 4) ? img.channels - 1 : img.channels;
+        if (mode == Mode::Data) {
+            const auto add = [&](int dst, int src) {
+                dst = std::min(dst, colours - 1);  // a grey image holds every component in one
+                for (int k = 0; k < route.count; ++k)
+                    if (route.dst[k] == dst) return;
+                route.dst[route.count] = dst;
+                route.src[route.count] = src;
+                ++route.count;
+            };
+            switch (kind) {
+                case MapKind::MetallicRoughness:
+                    add(1, 1);
+                    add(2, 2);
+                    break;
+                case MapKind::Roughness:
+                    add(1, 0);
+                    break;
+                case MapKind::Metallic:
+                    add(2, 0);
+                    break;
+                case MapKind::Occlusion:
+                    add(0, 0);
+                    break;
+                default:  // height: a grey value in every colour component
+                    for (int c = 0; c < colours; ++c) add(c, 0);
+                    break;
+            }
+        }
+        if (mode == Mode::Normal && colours < 3) {
+            report.error = image_label(image) + " has " + std::to_string(img.channels) +
+                           " channels; a normal map needs three (X, Y, Z)";
             return report;
         }
         ImageState& st = state(image);
@@ -431,6 +476,26 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     const glm::vec3 gn = glm::cross(s.box[1] - s.box[0], s.box[2] - s.box[0]);
                     const float gl = glm::length(gn);
                     s.geometric = gl > 0.0f ? gn / gl : glm::vec3(0.0f, 0.0f, 1.0f);
+                    if (mode == Mode::Normal) {
+                        float w = 0.0f;
+                        for (int k = 0; k < 3; ++k) {
+                            const glm::vec4 tg =
+                                tangents
+                                    ? geo.tangents[static_cast<std::size_t>(f.triangle) * 3 + k]
+                                    : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
+                            s.tangent[k] = rot * glm::vec3(tg);
+                            w += tg.w;
+                        }
+                        s.handedness = w < 0.0f ? -1.0f : 1.0f;
+                        const auto affine = [&](const glm::vec3* v, glm::vec3* o, glm::vec3* ddx,
+                                                glm::vec3* ddy) {
+                            *o = s.uv.c[0] * v[0] + s.uv.c[1] * v[1] + s.uv.c[2] * v[2];
+                            *ddx = s.uv.a[0] * v[0] + s.uv.a[1] * v[1] + s.uv.a[2] * v[2];
+                            *ddy = s.uv.b[0] * v[0] + s.uv.b[1] * v[1] + s.uv.b[2] * v[2];
+                        };
+                        affine(s.normal, &s.n_origin, &s.n_dx, &s.n_dy);
+                        affine(s.tangent, &s.t_origin, &s.t_dx, &s.t_dy);
+                    }
                     const glm::vec3 dldx =
                         s.uv.a[0] * s.box[0] + s.uv.a[1] * s.box[1] + s.uv.a[2] * s.box[2];
                     const glm::vec3 dldy =
@@ -514,10 +579,29 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 const glm::vec4 sample = bilinear_only
                                              ? detail::bilinear_sample(pyr.levels[0], dp.x, dp.y)
                                              : detail::sample_detail(pyr, s.footprint, dp.x, dp.y);
-                if (!detail::composite_texel<kType>(
-                        texels + idx * static_cast<std::size_t>(channels), channels, srgb,
-                        opt.blend, sample, cover)) {
-                    return false;
+                Stored* texel = texels + idx * static_cast<std::size_t>(channels);
+                if (mode == Mode::Colour) {
+                    if (!detail::composite_texel<kType>(texel, channels, srgb, opt.blend, sample,
+                                                        cover))
+                        return false;
+                } else if (mode == Mode::Data) {
+                    if (!detail::composite_data<kType>(texel, route, opt.blend, sample, cover))
+                        return false;
+                } else {
+                    if (!(sample.a > 0.0f)) return false;
+                    // The surface frame here: interpolated normal and tangent.
+                    glm::vec3 n, t;
+                    if (border) {
+                        n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
+                        t = w0 * s.tangent[0] + w1 * s.tangent[1] + w2 * s.tangent[2];
+                    } else {
+                        n = s.n_origin + x * s.n_dx + y * s.n_dy;
+                        t = s.t_origin + x * s.t_dx + y * s.t_dy;
+                    }
+                    const glm::vec3 d = detail::detail_normal(sample);
+                    glm::vec3 dt;
+                    if (!detail::detail_in_tangent_space(d, n, t, s.handedness, &dt)) return false;
+                    if (!detail::composite_normal<kType>(texel, dt, sample.a * cover)) return false;
                 }
                 scratch[idx] = border ? kBorder : kWritten;
                 changed[idx] = std::max(changed[idx], code);

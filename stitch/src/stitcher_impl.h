@@ -23,6 +23,12 @@ struct FaceSetup {
     UvTriangle uv;
     glm::vec3 box[3];     // corners in box space
     glm::vec3 normal[3];  // shading normals in box space
+    // Normal-map layers only: the shading normal and the tangent at texel_xy (x, y), both box
+    // space and affine on the face (origin + x * dx + y * dy), the corner tangents, and the
+    // face's handedness.
+    glm::vec3 n_origin, n_dx, n_dy, t_origin, t_dx, t_dy;
+    glm::vec3 tangent[3];
+    float handedness;
     glm::vec3 geometric;  // unit geometric normal in box space
     // The box-space point of texel_xy (x, y): origin + x * dx + y * dy (affine on the face), and
     // its detail pixel coordinates: detail_origin + x * detail_dx + y * detail_dy.

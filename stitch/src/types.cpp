@@ -36,10 +36,101 @@ std::string validate_image(const Image& image) {
 }
 
 namespace {
-constexpr const char* kChannelNames[kChannelCount] = {"baseColor", "normal", "metallicRoughness",
-                                                      "occlusion", "emissive"};
-constexpr const char* kBlendNames[] = {"over", "multiply", "screen", "overlay", "add"};
+constexpr const char* kChannelNames[kChannelCount] = {"baseColor", "normal",   "metallicRoughness",
+                                                      "occlusion", "emissive", "height"};
+constexpr const char* kBlendNames[kBlendModeCount] = {"over", "multiply", "screen", "overlay",
+                                                      "add",  "max",      "min"};
+constexpr const char* kMapKindNames[kMapKindCount] = {
+    "auto",     "baseColor",         "normal",    "height",  "roughness",
+    "metallic", "metallicRoughness", "occlusion", "emissive"};
 }  // namespace
+
+const char* map_kind_name(MapKind kind) {
+    return kMapKindNames[static_cast<int>(kind)];
+}
+
+bool parse_map_kind(const std::string& name, MapKind* out) {
+    for (int i = 0; i < kMapKindCount; ++i) {
+        if (name == kMapKindNames[i]) {
+            *out = static_cast<MapKind>(i);
+            return true;
+        }
+    }
+    if (name == "color" || name == "colour") {
+        *out = MapKind::Color;
+        return true;
+    }
+    return false;
+}
+
+MapKind resolve_map_kind(MapKind kind, Channel target) {
+    if (kind != MapKind::Auto) return kind;
+    switch (target) {
+        case Channel::BaseColor:
+            return MapKind::Color;
+        case Channel::Normal:
+            return MapKind::Normal;
+        case Channel::MetallicRoughness:
+            return MapKind::MetallicRoughness;
+        case Channel::Occlusion:
+            return MapKind::Occlusion;
+        case Channel::Emissive:
+            return MapKind::Emissive;
+        case Channel::Height:
+            return MapKind::Height;
+    }
+    return MapKind::Color;
+}
+
+bool map_fits_channel(MapKind kind, Channel target) {
+    switch (resolve_map_kind(kind, target)) {
+        case MapKind::Auto:
+            return true;
+        case MapKind::Color:
+        case MapKind::Emissive:
+            return is_colour_channel(target);
+        case MapKind::Normal:
+            return target == Channel::Normal;
+        case MapKind::Height:
+            return target == Channel::Height || target == Channel::Normal;
+        case MapKind::Roughness:
+        case MapKind::Metallic:
+        case MapKind::MetallicRoughness:
+            return target == Channel::MetallicRoughness;
+        case MapKind::Occlusion:
+            return target == Channel::Occlusion;
+    }
+    return false;
+}
+
+Channel default_channel(MapKind kind) {
+    switch (kind) {
+        case MapKind::Auto:
+        case MapKind::Color:
+            return Channel::BaseColor;
+        case MapKind::Normal:
+            return Channel::Normal;
+        case MapKind::Height:
+            return Channel::Height;
+        case MapKind::Roughness:
+        case MapKind::Metallic:
+        case MapKind::MetallicRoughness:
+            return Channel::MetallicRoughness;
+        case MapKind::Occlusion:
+            return Channel::Occlusion;
+        case MapKind::Emissive:
+            return Channel::Emissive;
+    }
+    return Channel::BaseColor;
+}
+
+bool operator==(const StitchOptions& a, const StitchOptions& b) {
+    return a.target == b.target && a.opacity == b.opacity && a.blend == b.blend &&
+           a.facing == b.facing && a.occlusion == b.occlusion &&
+           a.angle_fade_start == b.angle_fade_start && a.angle_fade_end == b.angle_fade_end &&
+           a.depth_fade == b.depth_fade && a.padding == b.padding && a.source == b.source &&
+           a.normal_directx == b.normal_directx && a.bump_strength == b.bump_strength;
+}
 
 const char* channel_name(Channel channel) {
     return kChannelNames[static_cast<int>(channel)];
@@ -64,11 +155,15 @@ const char* blend_mode_name(BlendMode mode) {
 }
 
 bool parse_blend_mode(const std::string& name, BlendMode* out) {
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < kBlendModeCount; ++i) {
         if (name == kBlendNames[i]) {
             *out = static_cast<BlendMode>(i);
             return true;
         }
+    }
+    if (name == "replace") {
+        *out = BlendMode::Over;
+        return true;
     }
     return false;
 }
@@ -161,6 +256,12 @@ std::string validate_layer(const Box& box, const StitchOptions& o) {
     }
     if (!(o.depth_fade >= 0.0f && o.depth_fade <= 1.0f)) return "'depthFade' must lie in [0, 1]";
     if (o.padding < kPaddingFill) return "'padding' must be a texel count >= 0, or \"fill\"";
+    if (!map_fits_channel(o.source, o.target)) {
+        return std::string("a ") + map_kind_name(o.source) + " detail cannot be stamped into the " +
+               channel_name(o.target) + " channel";
+    }
+    if (!(std::isfinite(o.bump_strength) && o.bump_strength >= 0.0f && o.bump_strength <= 1000.0f))
+        return "'strength' must lie in [0, 1000]";
     return {};
 }
 

@@ -41,10 +41,14 @@ void merge_image_rect(std::vector<std::pair<int, Rect>>& list, int image, Rect r
 // `r` grown by a stitch's seam padding, clamped to the image; the whole image for kPaddingFill.
 Rect grow_by_padding(const Rect& r, int padding, ImageSize size);
 
-// The detail prepared for sampling: linear light (colour targets) or raw data (data targets),
-// premultiplied by its straight alpha, as a box-filtered mip pyramid, level 0 first. Stored as
-// 16-bit unsigned normalised RGBA (8 bytes a pixel): ample precision for 8- and 16-bit targets,
-// half the memory and bandwidth of floats. Values are clamped to [0, 1].
+// What a prepared detail holds: linear colour, raw data, or unit normals (OpenGL convention,
+// stored as (n + 1) / 2).
+enum class DetailValues : std::uint8_t { Colour, Data, Normals };
+
+// The detail prepared for sampling: linear light (colour), raw data, or normals, premultiplied by
+// its straight alpha (times the stitch's mask), as a box-filtered mip pyramid, level 0 first.
+// Stored as 16-bit unsigned normalised RGBA (8 bytes a pixel): ample precision for 8- and 16-bit
+// targets, half the memory and bandwidth of floats. Values are clamped to [0, 1].
 struct DetailPyramid {
     struct Level {
         int width = 0;
@@ -53,11 +57,30 @@ struct DetailPyramid {
         glm::vec4 at(std::size_t i) const { return glm::vec4(texels[i]) * (1.0f / 65535.0f); }
     };
     std::vector<Level> levels;
-    bool as_colour = true;
+    DetailValues values = DetailValues::Colour;
 };
 
-// Decodes `detail` into `out`. as_colour: decode sRGB details into linear light (for colour
-// targets); otherwise values are taken as linear data. Returns "" or an error sentence.
+// How a detail image is turned into a pyramid for one kind of layer.
+struct DetailPrepare {
+    DetailValues values = DetailValues::Colour;
+    // Normals only: the image is a height map to convert (else a normal map), its strength (the
+    // height of white over black in percent of the detail's width), and whether a normal map's
+    // green channel points down (DirectX).
+    bool from_height = false;
+    float bump_strength = 1.0f;
+    bool directx = false;
+    // Optional coverage mask, multiplied into the detail's own alpha: the mask's alpha, or its
+    // first channel when it has no alpha, resampled to the detail's size.
+    const Image* mask = nullptr;
+};
+// What a layer with these options needs (a height detail into a normal map: converted normals).
+DetailPrepare detail_prepare_for(const StitchOptions& options);
+
+// Decodes `detail` into `out`. Colour: sRGB decoded into linear light. Data: values as they are
+// (a grey value in every component). Normals: 8-bit 128 and 16-bit 32768 are exactly flat, as
+// normal-map painters write them. Returns "" or an error sentence.
+std::string prepare_detail(const Image& detail, const DetailPrepare& how, DetailPyramid* out);
+// The same with values Colour (as_colour) or Data.
 std::string prepare_detail(const Image& detail, bool as_colour, DetailPyramid* out);
 
 // A triangle of the scene: primitive index and triangle index inside it.
@@ -115,7 +138,7 @@ struct StackReport {
 };
 
 // One layer of the stack. `detail` must outlive the call and have been prepared with
-// as_colour == is_colour_channel(options.target).
+// detail_prepare_for(options) (its values are checked).
 struct StitchLayer {
     const DetailPyramid* detail = nullptr;
     Box box;
@@ -123,7 +146,8 @@ struct StitchLayer {
 };
 
 // Checks a box and options: finite values, positive size, unit-length rotation (within 1e-3),
-// opacity in [0,1], fade angles in [0,180], depth fade in [0,1], padding >= -1.
+// opacity in [0,1], fade angles in [0,180], depth fade in [0,1], padding >= -1, a source kind
+// that fits the target, bump strength in [0,1000].
 // Returns "" or a sentence naming the field.
 std::string validate_layer(const Box& box, const StitchOptions& options);
 

@@ -47,13 +47,52 @@ std::size_t pixel_bytes(const Image& image);  // bytes per pixel
 // otherwise a sentence saying what is wrong.
 std::string validate_image(const Image& image);
 
-// glTF material channels a stitch can target.
-enum class Channel : std::uint8_t { BaseColor, Normal, MetallicRoughness, Occlusion, Emissive };
-inline constexpr int kChannelCount = 5;
+// Material channels a stitch can target: the glTF ones, and a height (bump) map, which glTF has no
+// slot for and OBJ materials bind with `bump` or `disp`.
+enum class Channel : std::uint8_t {
+    BaseColor,
+    Normal,
+    MetallicRoughness,
+    Occlusion,
+    Emissive,
+    Height
+};
+inline constexpr int kChannelCount = 6;
 const char* channel_name(Channel channel);  // "baseColor", "normal", ...
 bool parse_channel(const std::string& name, Channel* out);
 // Colour channels are blended in linear light; the others are data and never gamma-converted.
 bool is_colour_channel(Channel channel);
+
+// What a detail image holds, and so how it is read and where it lands (docs/detail-maps.md).
+//   Color, Emissive      sRGB colour (with straight alpha) -> the colour channel itself
+//   Normal               tangent-space normals, +X right, +Y up (OpenGL) unless DirectX is set
+//                        -> the normal map, combined by reoriented normal mapping
+//   Height               greyscale height, 0 = low -> a height map (add, max or replace), or a
+//                        normal map (converted to normals with a strength)
+//   Roughness, Metallic  greyscale -> metallicRoughness G, B
+//   MetallicRoughness    glTF layout (G roughness, B metallic) -> metallicRoughness G and B
+//   Occlusion            greyscale -> occlusion R
+// Auto takes the kind that matches the stitch's target channel.
+enum class MapKind : std::uint8_t {
+    Auto,
+    Color,
+    Normal,
+    Height,
+    Roughness,
+    Metallic,
+    MetallicRoughness,
+    Occlusion,
+    Emissive
+};
+inline constexpr int kMapKindCount = 9;
+const char* map_kind_name(MapKind kind);  // "auto", "baseColor", "normal", "height", ...
+bool parse_map_kind(const std::string& name, MapKind* out);
+// The kind a map of `kind` is read as when it lands in `target`: Auto resolved from the target.
+MapKind resolve_map_kind(MapKind kind, Channel target);
+// Whether a map of (resolved) kind `kind` can land in `target`.
+bool map_fits_channel(MapKind kind, Channel target);
+// The channel a map of `kind` lands in by default (Height: the height map).
+Channel default_channel(MapKind kind);
 
 enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
@@ -81,6 +120,11 @@ struct Primitive {
     std::vector<glm::vec3> normals;               // scene space, unit; empty if the file has none
     std::vector<std::vector<glm::vec2>> uv_sets;  // texture uv before uv_transform, per set
     std::vector<std::uint32_t> indices;           // 3 per triangle, each < positions.size()
+    // The normal map's tangent frame, one per corner (3 per triangle, indices order): xyz in scene
+    // space, w = handedness (+1 or -1, B = w * cross(N, T)). From the file's TANGENT, or made by
+    // generate_corner_tangents (tangents.h); empty when the loader had no normal map to make them
+    // for, and then the stitch makes them itself.
+    std::vector<glm::vec4> corner_tangents;
 };
 
 struct ImageSize {
@@ -110,7 +154,10 @@ inline bool operator!=(const Box& a, const Box& b) {
     return !(a == b);
 }
 
-enum class BlendMode : std::uint8_t { Over, Multiply, Screen, Overlay, Add };
+// Over replaces ("replace" is accepted for it); Max and Min keep the larger or smaller value
+// (height maps: a raised scar over existing relief).
+enum class BlendMode : std::uint8_t { Over, Multiply, Screen, Overlay, Add, Max, Min };
+inline constexpr int kBlendModeCount = 7;
 const char* blend_mode_name(BlendMode mode);
 bool parse_blend_mode(const std::string& name, BlendMode* out);
 
@@ -131,6 +178,18 @@ struct StitchOptions {
     float depth_fade = 0.0f;
     // Seam padding in texels grown into the gutter after stamping; kPaddingFill = unlimited.
     int padding = 16;
+    // What the detail holds (Auto: what the target channel holds). Blend modes apply to colour,
+    // height and the scalar channels; normals always combine by reoriented normal mapping.
+    MapKind source = MapKind::Auto;
+    // Normal details: the detail's green channel points down (DirectX) instead of up (OpenGL).
+    bool normal_directx = false;
+    // Height details stamped into a normal map: the height of white over black, in percent of
+    // the box's width.
+    float bump_strength = 1.0f;
 };
+bool operator==(const StitchOptions& a, const StitchOptions& b);
+inline bool operator!=(const StitchOptions& a, const StitchOptions& b) {
+    return !(a == b);
+}
 
 }  // namespace texstitch
