@@ -6,6 +6,7 @@ in vec3 v_normal;
 in vec2 v_uv;
 in vec2 v_normal_uv;
 in vec3 v_position;
+in vec4 v_tangent;
 
 uniform sampler2D u_base_color;  // an sRGB texture: sampling returns linear values
 uniform sampler2D u_normal_map;  // raw data, glTF convention (+X right, +Y up, OpenGL)
@@ -23,19 +24,15 @@ vec3 linear_to_srgb(vec3 l) {
     return mix(hi, lo, vec3(lessThanEqual(l, vec3(0.0031308))));
 }
 
-// The tangent frame from screen-space derivatives: T along +u, B along -v (glTF's v runs down the
-// image while a normal map's +Y is up), so mirrored UV islands come out right without tangents.
-vec3 perturb(vec3 n, vec3 p, vec2 uv, vec3 sample_rgb) {
-    vec3 dp1 = dFdx(p), dp2 = dFdy(p);
-    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
-    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
-    vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
-    vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
-    float len = max(dot(t, t), dot(b, b));
-    if (len <= 1e-20) return n;
-    float inv = inversesqrt(len);
+// The normal map's tangent frame from the vertex tangents (the file's TANGENT, or MikkTSpace-
+// style ones made on load): T along +u, B = w * cross(N, T) along -v, as the stitch uses it.
+vec3 perturb(vec3 n, vec4 tangent, vec3 sample_rgb) {
+    vec3 t = tangent.xyz - n * dot(n, tangent.xyz);
+    if (dot(t, t) <= 1e-12) return n;
+    t = normalize(t);
+    vec3 b = (tangent.w < 0.0 ? -1.0 : 1.0) * cross(n, t);
     vec3 m = sample_rgb * 2.0 - 1.0;
-    return normalize(mat3(t * inv, -b * inv, n) * m);
+    return normalize(mat3(t, b, n) * m);
 }
 
 void main() {
@@ -45,8 +42,9 @@ void main() {
     if (u_lit) {
         vec3 n = normalize(v_normal);
         vec3 to_eye = normalize(u_eye - v_position);
-        if (dot(n, to_eye) < 0.0) n = -n;  // light both sides, as artists expect of thin shells
-        if (u_has_normal_map) n = perturb(n, v_position, v_normal_uv, texture(u_normal_map, v_normal_uv).rgb);
+        bool back = dot(n, to_eye) < 0.0;
+        if (u_has_normal_map) n = perturb(n, v_tangent, texture(u_normal_map, v_normal_uv).rgb);
+        if (back) n = -n;  // light both sides, as artists expect of thin shells
         vec3 key = normalize(to_eye + vec3(0.3, 0.6, 0.2));
         float diffuse = max(dot(n, key), 0.0);
         float fill = 0.5 + 0.5 * n.y;

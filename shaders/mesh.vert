@@ -5,6 +5,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in vec2 a_normal_uv;
+layout(location = 4) in vec4 a_tangent;  // the normal map's tangent, w = handedness
 
 uniform mat4 u_view_projection;
 
@@ -12,11 +13,13 @@ out vec3 v_normal;
 out vec2 v_uv;
 out vec2 v_normal_uv;
 out vec3 v_position;
+out vec4 v_tangent;
 
 void main() {
     v_normal = a_normal;
     v_uv = a_uv;
     v_normal_uv = a_normal_uv;
     v_position = a_position;
+    v_tangent = a_tangent;
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 
+#include "layers.h"
 #include "texstitch/io/files.h"
 
 namespace fs = std::filesystem;
@@ -28,32 +29,20 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
     io::Model& model = result->model;
     result->warnings.insert(result->warnings.end(), model.warnings.begin(), model.warnings.end());
 
-    // Details, each decoded once and prepared for the kind of channel it lands in.
-    std::map<std::pair<std::string, bool>, DetailPyramid> details;
-    std::vector<StitchLayer> layers;
-    for (std::size_t i = 0; i < project.stitches.size(); ++i) {
-        const io::ProjectStitch& s = project.stitches[i];
-        if (!s.visible) continue;
-        const std::string path = io::resolve_path(project, s.detail);
-        const bool colour = is_colour_channel(s.options.target);
-        auto key = std::make_pair(path, colour);
-        if (!details.count(key)) {
-            Image img;
-            io::ImageFileInfo info;
-            err = io::read_image(path, &img, &info);
-            if (!err.empty())
-                return "stitches[" + std::to_string(i) + "] ('" + s.name + "') detail " + err;
-            DetailPyramid pyramid;
-            err = prepare_detail(img, colour, &pyramid);
-            if (!err.empty()) return path + ": " + err;
-            details.emplace(key, std::move(pyramid));
-        }
-        StitchLayer layer;
-        layer.detail = &details.at(key);
-        layer.box = s.box;
-        layer.options = s.options;
-        layers.push_back(layer);
-        result->stitch_names.push_back(s.name);
+    // Every visible stitch as its layers: its own detail and each further map, each decoded
+    // once and prepared for the channel it lands in.
+    DetailCache cache;
+    CollectedLayers collected = collect_layers(project, model.scene, cache);
+    if (!collected.errors.empty()) {
+        const auto& [index, why] = *collected.errors.begin();
+        const io::ProjectStitch& s = project.stitches[static_cast<std::size_t>(index)];
+        return "stitches[" + std::to_string(index) + "] ('" + s.name + "'): " + why;
+    }
+    const std::vector<StitchLayer>& layers = collected.layers;
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+        result->stitch_names.push_back(
+            project.stitches[static_cast<std::size_t>(collected.owners[i])].name);
+        result->layer_options.push_back(layers[i].options);
     }
 
     Stitcher stitcher(model.scene);

@@ -34,7 +34,10 @@ struct BakeOutput {
 struct BakeResult {
     io::Model model;
     StackReport report;
-    std::vector<std::string> stitch_names;  // per report.stitches entry
+    // Per report.stitches entry (one per map of each stitch): its stitch's name, and its options
+    // (target channel, map kind, ...).
+    std::vector<std::string> stitch_names;
+    std::vector<StitchOptions> layer_options;
     std::vector<BakeOutput> outputs;
     std::vector<std::string> warnings;  // loader and project warnings
 };

@@ -20,14 +20,16 @@ std::string usage_text() {
 
 usage:
   texstitch [MODEL | PROJECT.json]        open the editor
-  texstitch --screenshot OUT.png [--size WxH] [--view YAW,PITCH] [--select N] [MODEL | PROJECT]
+  texstitch --screenshot OUT.png [--size WxH] [--view YAW,PITCH] [--zoom F] [--select N]
+                         [--boxes all|selected|none] [MODEL | PROJECT]
                                           render the editor offscreen (no display needed)
   texstitch bake PROJECT.json -o OUT_DIR  bake a project's stitches
   texstitch info MODEL [--json]           bounds, meshes and textures of a model
   texstitch bake --model M --detail D --center x,y,z --size w,h,d -o OUT_DIR
                  [--rotation qx,qy,qz,qw] [--target CHANNEL] [--no-facing] [--no-occlusion]
                  [--opacity F] [--blend MODE] [--angle-fade START,END] [--depth-fade F]
-                 [--padding N|fill] [--name NAME]
+                 [--padding N|fill] [--name NAME] [--kind KIND] [--strength S]
+                 [--normal-convention opengl|directx] [--map KIND=IMAGE]... [--mask IMAGE]
                                           bake one stitch without a project file
 
 bake options:
@@ -36,8 +38,17 @@ bake options:
   --json                 print a machine-readable summary on standard output
   --allow-source-dir     allow OUT_DIR to be a folder that holds source files
   --threads N            worker threads (default: all cores)
-  CHANNEL                baseColor (default), normal, metallicRoughness, occlusion, emissive
-  MODE                   over (default), multiply, screen, overlay, add
+  CHANNEL                baseColor (default), normal, metallicRoughness, occlusion, emissive,
+                         height
+  MODE                   over (default; also: replace), multiply, screen, overlay, add, max, min
+  KIND                   what an image holds: baseColor, normal, height, roughness, metallic,
+                         metallicRoughness, occlusion, emissive (--kind: the --detail image;
+                         default: what --target holds)
+  --strength S           a height image stamped into a normal map: white stands S percent of
+                         the stitch's width above black (default 1)
+  --map KIND=IMAGE       one more map of the same stitch, landing in the channel KIND names
+                         (a height map: the height texture, and the normal map as relief)
+  --mask IMAGE           coverage for every map: its alpha, or its grey when it has none
 
 exit codes:
   0  baked (warnings, if any, on standard error)
@@ -126,8 +137,36 @@ int run_bake_command(const std::vector<std::string>& args) {
         } else if (a == "--target") {
             if (!value(&v) || !parse_channel(v, &single.options.target)) {
                 return usage_error(
-                    "--target must be baseColor, normal, metallicRoughness, occlusion or emissive");
+                    "--target must be baseColor, normal, metallicRoughness, occlusion, emissive "
+                    "or height");
             }
+        } else if (a == "--kind") {
+            if (!value(&v) || !parse_map_kind(v, &single.options.source))
+                return usage_error(
+                    "--kind must be baseColor, normal, height, roughness, metallic, "
+                    "metallicRoughness, occlusion or emissive");
+        } else if (a == "--strength") {
+            float f;
+            if (!value(&v) || !parse_floats(v, 1, &f) || f < 0.0f)
+                return usage_error("--strength must be a number >= 0");
+            single.options.bump_strength = f;
+        } else if (a == "--normal-convention") {
+            if (!value(&v) || (v != "opengl" && v != "directx"))
+                return usage_error("--normal-convention must be opengl or directx");
+            single.options.normal_directx = v == "directx";
+        } else if (a == "--map") {
+            single_mode = true;
+            io::ProjectMap m;
+            const std::size_t eq = value(&v) ? v.find('=') : std::string::npos;
+            if (eq == std::string::npos || !parse_map_kind(v.substr(0, eq), &m.kind) ||
+                m.kind == MapKind::Auto || eq + 1 >= v.size())
+                return usage_error("--map must be KIND=IMAGE, e.g. normal=scar_n.png");
+            m.image = fs::absolute(v.substr(eq + 1)).lexically_normal().string();
+            single.maps.push_back(m);
+        } else if (a == "--mask") {
+            std::string mask;
+            if (!value(&mask)) return usage_error("--mask needs an image file");
+            single.mask = fs::absolute(mask).lexically_normal().string();
         } else if (a == "--center") {
             float f[3];
             if (!value(&v) || !parse_floats(v, 3, f)) return usage_error("--center must be x,y,z");
@@ -154,7 +193,8 @@ int run_bake_command(const std::vector<std::string>& args) {
             single.options.opacity = f;
         } else if (a == "--blend") {
             if (!value(&v) || !parse_blend_mode(v, &single.options.blend)) {
-                return usage_error("--blend must be over, multiply, screen, overlay or add");
+                return usage_error(
+                    "--blend must be over, replace, multiply, screen, overlay, add, max or min");
             }
         } else if (a == "--angle-fade") {
             float f[2];
@@ -203,6 +243,10 @@ int run_bake_command(const std::vector<std::string>& args) {
         project.model = fs::absolute(model).lexically_normal().string();
         single.detail = fs::absolute(detail).lexically_normal().string();
         single.name = name;
+        for (io::ProjectMap& m : single.maps) {  // --strength and --normal-convention: every map
+            m.strength = single.options.bump_strength;
+            m.directx = single.options.normal_directx;
+        }
         project.stitches.push_back(single);
     } else {
         if (project_path.empty()) return usage_error("no project file given");
@@ -241,6 +285,9 @@ int run_bake_command(const std::vector<std::string>& args) {
             const StitchReport& r = report.stitches[i];
             json s;
             s["name"] = result.stitch_names[i];
+            const StitchOptions& o = result.layer_options[i];
+            s["target"] = channel_name(o.target);
+            s["kind"] = map_kind_name(resolve_map_kind(o.source, o.target));
             s["facesSelected"] = r.faces_selected;
             s["facesFacing"] = r.faces_facing;
             s["texelsWritten"] = r.texels_written;

@@ -64,6 +64,21 @@ int main(int argc, char** argv) {
                 return kExitUsage;
             }
             shot.has_view = true;
+        } else if (a == "--boxes") {
+            const std::string* v = value("all, selected or none");
+            const std::string b = v ? *v : "";
+            if (b != "all" && b != "selected" && b != "none") {
+                std::fprintf(stderr, "texstitch: --boxes needs all, selected or none\n");
+                return kExitUsage;
+            }
+            shot.boxes = b == "all" ? 0 : (b == "selected" ? 1 : 2);
+        } else if (a == "--zoom") {
+            const std::string* v = value("a factor");
+            if (!v || std::sscanf(v->c_str(), "%f", &shot.zoom) != 1 || !(shot.zoom >= 0.01f) ||
+                !(shot.zoom <= 1000.0f)) {
+                std::fprintf(stderr, "texstitch: --zoom needs a factor from 0.01 to 1000\n");
+                return kExitUsage;
+            }
         } else if (a == "--select") {
             const std::string* v = value("a stitch number (0-based)");
             if (!v || std::sscanf(v->c_str(), "%d", &shot.select) != 1 || shot.select < 0) {

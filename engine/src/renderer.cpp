@@ -12,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shaders.h"
+#include "texstitch/tangents.h"
 
 namespace texstitch::engine {
 
@@ -343,9 +344,22 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
     for (const Primitive& p : scene.primitives) {
         const TextureBinding* base = binding_of(scene, p.material, Channel::BaseColor);
         const TextureBinding* normal = binding_of(scene, p.material, Channel::Normal);
+        // A normal-mapped primitive is drawn per corner with the tangent frame the stitch uses
+        // (the file's, or generated the same way), so the relief shows as it was stamped.
+        std::vector<glm::vec4> tangents;
+        if (normal) {
+            tangents = p.corner_tangents.size() == p.indices.size()
+                           ? p.corner_tangents
+                           : generate_corner_tangents(p, normal->uv_set);
+            if (tangents.size() != p.indices.size()) tangents.clear();
+        }
+        const bool per_corner = !tangents.empty();
         std::vector<float> vertices;
-        vertices.reserve(p.positions.size() * 10);
-        for (std::size_t v = 0; v < p.positions.size(); ++v) {
+        std::vector<std::uint32_t> draw_indices;
+        const std::size_t count = per_corner ? p.indices.size() : p.positions.size();
+        vertices.reserve(count * 14);
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::size_t v = per_corner ? p.indices[k] : k;
             const glm::vec3 pos = p.positions[v];
             m.lo = glm::min(m.lo, pos);
             m.hi = glm::max(m.hi, pos);
@@ -353,9 +367,16 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
                 p.normals.size() == p.positions.size() ? p.normals[v] : glm::vec3(0.0f, 1.0f, 0.0f);
             const glm::vec2 uv = uv_of(p, base, v);
             const glm::vec2 nuv = uv_of(p, normal, v);
-            vertices.insert(vertices.end(),
-                            {pos.x, pos.y, pos.z, n.x, n.y, n.z, uv.x, uv.y, nuv.x, nuv.y});
+            const glm::vec4 t = per_corner ? tangents[k] : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
+            vertices.insert(vertices.end(), {pos.x, pos.y, pos.z, n.x, n.y, n.z, uv.x, uv.y, nuv.x,
+                                             nuv.y, t.x, t.y, t.z, t.w});
         }
+        if (per_corner) {
+            draw_indices.resize(p.indices.size());
+            for (std::size_t k = 0; k < draw_indices.size(); ++k)
+                draw_indices[k] = static_cast<std::uint32_t>(k);
+        }
+        const std::vector<std::uint32_t>& element_indices = per_corner ? draw_indices : p.indices;
         // The UV wireframe of every image this primitive samples, each edge once per triangle.
         if (p.material >= 0 && p.material < static_cast<int>(scene.materials.size())) {
             std::vector<int> seen;
@@ -391,12 +412,12 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
         glGenBuffers(1, &mesh.ebo);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.ebo);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(p.indices.size() * sizeof(std::uint32_t)),
-                     p.indices.data(), GL_STATIC_DRAW);
-        const GLsizei stride = 10 * sizeof(float);
-        const GLuint sizes[4] = {3, 3, 2, 2};
+                     static_cast<GLsizeiptr>(element_indices.size() * sizeof(std::uint32_t)),
+                     element_indices.data(), GL_STATIC_DRAW);
+        const GLsizei stride = 14 * sizeof(float);
+        const GLuint sizes[5] = {3, 3, 2, 2, 4};
         std::size_t offset = 0;
-        for (GLuint a = 0; a < 4; ++a) {
+        for (GLuint a = 0; a < 5; ++a) {
             glEnableVertexAttribArray(a);
             glVertexAttribPointer(a, static_cast<GLint>(sizes[a]), GL_FLOAT, GL_FALSE, stride,
                                   reinterpret_cast<const void*>(offset * sizeof(float)));

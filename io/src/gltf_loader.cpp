@@ -438,8 +438,9 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
         out_mat.name = mat.name;
         if (mat.pbrMetallicRoughness.baseColorFactor.size() == 4) {
             const auto& f = mat.pbrMetallicRoughness.baseColorFactor;
-            out_mat.base_color_factor = glm::vec4(static_cast<float>(f[0]), static_cast<float>(f[1]),
-                                                  static_cast<float>(f[2]), static_cast<float>(f[3]));
+            out_mat.base_color_factor =
+                glm::vec4(static_cast<float>(f[0]), static_cast<float>(f[1]),
+                          static_cast<float>(f[2]), static_cast<float>(f[3]));
         }
         const auto& pbr = mat.pbrMetallicRoughness;
         std::string e = bind(mat.name, "baseColorTexture", pbr.baseColorTexture.index,
@@ -598,6 +599,13 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
                 if (!err.empty()) return err;
                 if (nrm.size() != pos.size()) nrm.clear();
             }
+            std::vector<double> tan;
+            auto tan_it = prim.attributes.find("TANGENT");
+            if (tan_it != prim.attributes.end()) {
+                err = reader.read(tan_it->second, 4, label + " TANGENT", &tan);
+                if (!err.empty()) return err;
+                if (tan.size() != vcount * 4) tan.clear();
+            }
             Primitive out_prim;
             out_prim.name = label;
             out_prim.material = prim.material;
@@ -643,6 +651,7 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
             }
             out_prim.positions.resize(vcount);
             if (!nrm.empty()) out_prim.normals.resize(vcount);
+            std::vector<glm::vec4> vertex_tangents(tan.empty() ? 0 : vcount);
             for (std::size_t k = 0; k < vcount; ++k) {
                 glm::mat4 xf = node_world;
                 if (skinned) {
@@ -674,6 +683,19 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
                     const float len = glm::length(wn);
                     out_prim.normals[k] = len > 0.0f ? wn / len : glm::vec3(0.0f, 0.0f, 1.0f);
                 }
+                if (!tan.empty()) {
+                    // A tangent is a direction on the surface: it turns with the transform, and
+                    // a mirroring transform flips its handedness.
+                    const glm::mat3 linear(xf);
+                    const glm::vec3 t = linear * glm::vec3(static_cast<float>(tan[k * 4]),
+                                                           static_cast<float>(tan[k * 4 + 1]),
+                                                           static_cast<float>(tan[k * 4 + 2]));
+                    const float len = glm::length(t);
+                    const float w = tan[k * 4 + 3] < 0.0 ? -1.0f : 1.0f;
+                    vertex_tangents[k] =
+                        glm::vec4(len > 0.0f ? t / len : glm::vec3(1.0f, 0.0f, 0.0f),
+                                  glm::determinant(linear) < 0.0f ? -w : w);
+                }
             }
             // Indices, as a triangle list.
             std::vector<std::uint32_t> raw;
@@ -699,6 +721,11 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
             if (mirrored) {
                 for (std::size_t t = 0; t + 2 < out_prim.indices.size(); t += 3)
                     std::swap(out_prim.indices[t + 1], out_prim.indices[t + 2]);
+            }
+            if (!vertex_tangents.empty()) {
+                out_prim.corner_tangents.reserve(out_prim.indices.size());
+                for (std::uint32_t v : out_prim.indices)
+                    out_prim.corner_tangents.push_back(vertex_tangents[v]);
             }
             triangles += out_prim.indices.size() / 3;
             if (triangles > limits.max_triangles)

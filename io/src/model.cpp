@@ -5,6 +5,7 @@
 #include "loader_common.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
+#include "texstitch/tangents.h"
 
 namespace texstitch::io {
 
@@ -60,6 +61,16 @@ std::string finish_images(const std::string& model_name, Model* model, const Loa
                    std::to_string(limits.max_image_dimension) + " pixel size limit";
         }
         scene.image_sizes[i] = {info.width, info.height};
+    }
+    // Tangents for every normal-mapped primitive the file gave none for (glTF asks for
+    // MikkTSpace then), so the stitch and the viewport use one frame.
+    for (Primitive& prim : scene.primitives) {
+        if (!prim.corner_tangents.empty() || prim.material < 0 ||
+            prim.material >= static_cast<int>(scene.materials.size()))
+            continue;
+        const TextureBinding& normal = scene.materials[static_cast<std::size_t>(prim.material)]
+                                           .channels[static_cast<int>(Channel::Normal)];
+        if (normal.image >= 0) prim.corner_tangents = generate_corner_tangents(prim, normal.uv_set);
     }
     return {};
 }

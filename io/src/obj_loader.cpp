@@ -53,10 +53,24 @@ std::string load_obj(const std::string& path, Model* out, const LoadLimits& limi
         Material mat;
         mat.name = m.name;
         // With a diffuse map, OBJ viewers show the map as it is; without one, Kd.
-        if (m.diffuse_texname.empty()) mat.base_color_factor = glm::vec4(m.diffuse[0], m.diffuse[1], m.diffuse[2], 1.0f);
+        if (m.diffuse_texname.empty())
+            mat.base_color_factor = glm::vec4(m.diffuse[0], m.diffuse[1], m.diffuse[2], 1.0f);
         mat.channels[static_cast<int>(Channel::BaseColor)].image = image_for(m.diffuse_texname);
-        mat.channels[static_cast<int>(Channel::Normal)].image =
-            image_for(!m.normal_texname.empty() ? m.normal_texname : m.bump_texname);
+        // `norm` is a normal map. `bump` is a height map, except that many exporters write a
+        // normal map there: an RGB image under `bump` with no `norm` beside it is taken as one.
+        // `disp` is a height map.
+        std::string normal = m.normal_texname, height = m.bump_texname;
+        if (normal.empty() && !height.empty()) {
+            ImageFileInfo info;
+            if (!read_image_info((fs::path(dir) / height).string(), &info).empty() ||
+                info.channels >= 3) {
+                normal = height;
+                height.clear();
+            }
+        }
+        if (height.empty()) height = m.displacement_texname;
+        mat.channels[static_cast<int>(Channel::Normal)].image = image_for(normal);
+        mat.channels[static_cast<int>(Channel::Height)].image = image_for(height);
         mat.channels[static_cast<int>(Channel::Emissive)].image = image_for(m.emissive_texname);
         scene.materials.push_back(mat);
     }

@@ -16,6 +16,10 @@ namespace texstitch::io {
 
 namespace {
 
+constexpr const char* kBlendList = "over (or replace), multiply, screen, overlay, add, max or min";
+constexpr const char* kKindList =
+    "baseColor, normal, height, roughness, metallic, metallicRoughness, occlusion or emissive";
+
 struct Parser {
     std::string name;
     std::vector<std::string>* warnings;
@@ -53,12 +57,64 @@ struct Parser {
         return {};
     }
 
+    std::string convention(const json& v, const std::string& field, bool* directx) const {
+        std::string c;
+        std::string e = string(v, field, &c);
+        if (!e.empty()) return e;
+        if (c != "opengl" && c != "directx")
+            return fail(field, "is '" + c + "'; expected opengl (+Y up) or directx (+Y down)");
+        *directx = c == "directx";
+        return {};
+    }
+
+    std::string map_entry(const json& m, const std::string& at, ProjectMap* out) const {
+        if (!m.is_object()) return fail(at, "must be an object");
+        static const std::set<std::string> known = {"kind",  "image",    "opacity",
+                                                    "blend", "strength", "normalConvention"};
+        for (auto it = m.begin(); it != m.end(); ++it) {
+            if (!known.count(it.key()))
+                warnings->push_back(name + ": " + at + "." + it.key() +
+                                    " is not a field texstitch knows; ignored");
+        }
+        std::string e, k;
+        if (!m.contains("kind")) return fail(at, "has no 'kind'");
+        if (!(e = string(m["kind"], at + ".kind", &k)).empty()) return e;
+        if (!parse_map_kind(k, &out->kind) || out->kind == MapKind::Auto)
+            return fail(at + ".kind", "is '" + k + "'; expected " + kKindList);
+        if (!m.contains("image")) return fail(at, "has no 'image'");
+        if (!(e = string(m["image"], at + ".image", &out->image)).empty()) return e;
+        if (out->image.empty()) return fail(at + ".image", "is empty");
+        if (m.contains("opacity") &&
+            !(e = number(m["opacity"], at + ".opacity", &out->opacity)).empty())
+            return e;
+        if (!(out->opacity >= 0.0f && out->opacity <= 1.0f))
+            return fail(at + ".opacity", "must lie in [0, 1]");
+        if (m.contains("blend")) {
+            std::string b;
+            if (!(e = string(m["blend"], at + ".blend", &b)).empty()) return e;
+            if (!parse_blend_mode(b, &out->blend))
+                return fail(at + ".blend", "is '" + b + "'; expected " + kBlendList);
+        }
+        if (m.contains("strength") &&
+            !(e = number(m["strength"], at + ".strength", &out->strength)).empty())
+            return e;
+        if (!(out->strength >= 0.0f && out->strength <= 1000.0f))
+            return fail(at + ".strength", "must lie in [0, 1000]");
+        if (m.contains("normalConvention") &&
+            !(e = convention(m["normalConvention"], at + ".normalConvention", &out->directx))
+                 .empty())
+            return e;
+        return {};
+    }
+
     std::string stitch(const json& s, const std::string& at, std::size_t index,
                        ProjectStitch* out) const {
         if (!s.is_object()) return fail(at, "must be an object");
         static const std::set<std::string> known = {
-            "name",   "detail",    "target", "center",    "rotation",  "size",    "opacity",
-            "facing", "occlusion", "blend",  "angleFade", "depthFade", "padding", "visible"};
+            "name",      "detail",           "target",  "center",    "rotation",
+            "size",      "opacity",          "facing",  "occlusion", "blend",
+            "angleFade", "depthFade",        "padding", "visible",   "kind",
+            "strength",  "normalConvention", "maps",    "mask"};
         for (auto it = s.begin(); it != s.end(); ++it) {
             if (!known.count(it.key()))
                 warnings->push_back(name + ": " + at + "." + it.key() +
@@ -75,10 +131,10 @@ struct Parser {
             std::string t;
             if (!(e = string(s["target"], at + ".target", &t)).empty()) return e;
             if (!parse_channel(t, &out->options.target)) {
-                return fail(
-                    at + ".target",
-                    "is '" + t +
-                        "'; expected baseColor, normal, metallicRoughness, occlusion or emissive");
+                return fail(at + ".target",
+                            "is '" + t +
+                                "'; expected baseColor, normal, metallicRoughness, occlusion, "
+                                "emissive or height");
             }
         }
         float v[4];
@@ -108,8 +164,35 @@ struct Parser {
             std::string b;
             if (!(e = string(s["blend"], at + ".blend", &b)).empty()) return e;
             if (!parse_blend_mode(b, &o.blend))
-                return fail(at + ".blend",
-                            "is '" + b + "'; expected over, multiply, screen, overlay or add");
+                return fail(at + ".blend", "is '" + b + "'; expected " + kBlendList);
+        }
+        if (s.contains("kind")) {
+            std::string k;
+            if (!(e = string(s["kind"], at + ".kind", &k)).empty()) return e;
+            if (!parse_map_kind(k, &o.source))
+                return fail(at + ".kind", "is '" + k + "'; expected " + kKindList);
+        }
+        if (s.contains("strength") &&
+            !(e = number(s["strength"], at + ".strength", &o.bump_strength)).empty())
+            return e;
+        if (s.contains("normalConvention") &&
+            !(e = convention(s["normalConvention"], at + ".normalConvention", &o.normal_directx))
+                 .empty())
+            return e;
+        if (s.contains("mask")) {
+            if (!(e = string(s["mask"], at + ".mask", &out->mask)).empty()) return e;
+            if (out->mask.empty()) return fail(at + ".mask", "is empty");
+        }
+        if (s.contains("maps")) {
+            const json& list = s["maps"];
+            if (!list.is_array()) return fail(at + ".maps", "must be an array");
+            for (std::size_t m = 0; m < list.size(); ++m) {
+                ProjectMap map;
+                if (!(e = map_entry(list[m], at + ".maps[" + std::to_string(m) + "]", &map))
+                         .empty())
+                    return e;
+                out->maps.push_back(std::move(map));
+            }
         }
         if (s.contains("angleFade")) {
             if (!(e = numbers(s["angleFade"], at + ".angleFade", 2, v)).empty()) return e;
@@ -221,6 +304,19 @@ std::string project_to_json(const Project& project) {
             j["padding"] = "fill";
         else
             j["padding"] = o.padding;
+        j["kind"] = map_kind_name(o.source);
+        j["strength"] = o.bump_strength;
+        j["normalConvention"] = o.normal_directx ? "directx" : "opengl";
+        if (!s.mask.empty()) j["mask"] = s.mask;
+        j["maps"] = json::array();
+        for (const ProjectMap& m : s.maps) {
+            j["maps"].push_back({{"kind", map_kind_name(m.kind)},
+                                 {"image", m.image},
+                                 {"opacity", m.opacity},
+                                 {"blend", blend_mode_name(m.blend)},
+                                 {"strength", m.strength},
+                                 {"normalConvention", m.directx ? "directx" : "opengl"}});
+        }
         j["visible"] = s.visible;
         doc["stitches"].push_back(j);
     }

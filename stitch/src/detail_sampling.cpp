@@ -99,11 +99,9 @@ std::string prepare_detail(const Image& img, const DetailPrepare& how, DetailPyr
     // float from the float level above, so rounding does not accumulate down the chain).
     const int W = img.width, H = img.height;
     std::vector<glm::vec4> level(static_cast<std::size_t>(W) * H);
-    std::vector<float> height;
-    if (how.values == DetailValues::Normals && how.from_height) {
-        height.resize(level.size());
-        for (std::size_t i = 0; i < level.size(); ++i) height[i] = read_rgba(img, i, false).r;
-    }
+    const bool from_height = how.values == DetailValues::Normals && how.from_height;
+    std::vector<float> height(from_height ? level.size() : 0, 0.0f);
+    for (std::size_t i = 0; i < height.size(); ++i) height[i] = read_rgba(img, i, false).r;
     // Slope of the height field per unit of height difference between neighbouring pixels, in
     // units of the stamp's width: white over black is bump_strength percent of the width.
     const float slope = how.bump_strength * 0.01f * static_cast<float>(W);

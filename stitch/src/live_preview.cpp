@@ -28,6 +28,19 @@ bool overlaps(const std::vector<std::pair<int, Rect>>& a,
 LivePreview::LivePreview(Stitcher& stitcher, std::vector<Image> sources)
     : stitcher_(stitcher), sources_(std::move(sources)), images_(sources_) {}
 
+void LivePreview::reset() {
+    images_ = sources_;
+    previous_.clear();
+    report_ = {};
+    first_ = true;
+    Stitcher::Impl& impl = stitcher_.impl();
+    for (Stitcher::Impl::ImageState& st : impl.states) {
+        std::fill(st.changed.begin(), st.changed.end(), 0);
+        st.changed_extent = {};
+        st.max_code = 0;
+    }
+}
+
 const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
                                        std::vector<std::pair<int, Rect>>* dirty_out) {
     Stitcher::Impl& impl = stitcher_.impl();

@@ -9,6 +9,7 @@
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
 #include "texstitch/io/model.h"
+#include "texstitch/tangents.h"
 
 namespace texstitch {
 namespace {
@@ -278,6 +279,87 @@ TEST(model, obj_with_mtl_flips_v_and_binds_map_kd) {
     EXPECT_EQ(m.scene.image_sizes[0].width, 64);
     dir.write("bad.obj", std::string("v 0 0 0\nf 1 2 3\n"));
     EXPECT_NE(io::load_model(dir.file("bad.obj"), &m), "");
+}
+
+TEST(model, file_tangents_are_read_and_generated_ones_agree_with_them) {
+    // Avocado and WaterBottle carry TANGENT (exported through MikkTSpace): the loader keeps them,
+    // turned into scene space; generating ours from the same mesh must agree with them.
+    for (const char* name : {"Avocado/glTF/Avocado.gltf", "WaterBottle/glTF/WaterBottle.gltf"}) {
+        io::Model m;
+        ASSERT_EQ(io::load_model(test::asset(name), &m), "");
+        std::size_t corners = 0, same_sign = 0, within2 = 0, within10 = 0;
+        for (const Primitive& p : m.scene.primitives) {
+            ASSERT_EQ(p.corner_tangents.size(), p.indices.size()) << name;
+            const std::vector<glm::vec4> made = generate_corner_tangents(p, 0);
+            ASSERT_EQ(made.size(), p.indices.size());
+            for (std::size_t c = 0; c < made.size(); ++c) {
+                const glm::vec4 a = p.corner_tangents[c], b = made[c];
+                ++corners;
+                same_sign += a.w == b.w ? 1 : 0;
+                const glm::vec3 n = glm::normalize(p.normals[p.indices[c]]);
+                // Compare in the tangent plane (file tangents need not be exactly perpendicular).
+                glm::vec3 ta = glm::vec3(a) - n * glm::dot(glm::vec3(a), n);
+                const float cosine = glm::dot(glm::normalize(ta), glm::vec3(b));
+                within2 += cosine > std::cos(glm::radians(2.0f)) ? 1 : 0;
+                within10 += cosine > std::cos(glm::radians(10.0f)) ? 1 : 0;
+            }
+        }
+        EXPECT_GT(static_cast<double>(same_sign) / corners, 0.99) << name;
+        // Measured: Avocado 99.9 % / 96.9 % / 99.9 %, WaterBottle 99.1 % / 98.3 % / 98.4 %
+        // (same handedness / within 2 degrees / within 10 degrees).
+        EXPECT_GT(static_cast<double>(within2) / corners, 0.95) << name;
+        EXPECT_GT(static_cast<double>(within10) / corners, 0.98) << name;
+    }
+}
+
+TEST(model, normal_mapped_models_without_tangents_get_generated_ones) {
+    io::Model m;
+    ASSERT_EQ(io::load_model(test::asset("DamagedHelmet/glTF/DamagedHelmet.gltf"), &m), "");
+    std::size_t negative = 0;
+    for (const Primitive& p : m.scene.primitives) {
+        ASSERT_EQ(p.corner_tangents.size(), p.indices.size());
+        for (const glm::vec4& t : p.corner_tangents) negative += t.w < 0.0f ? 1 : 0;
+    }
+    EXPECT_GT(negative, 0u);  // the helmet's UVs have mirrored islands
+    // A model with no normal map gets none.
+    ASSERT_EQ(io::load_model(test::asset("BoxTextured/BoxTextured.gltf"), &m), "");
+    EXPECT_TRUE(m.scene.primitives[0].corner_tangents.empty());
+}
+
+TEST(model, obj_bump_is_a_height_map_unless_it_holds_normals) {
+    test::TempDir dir;
+    std::vector<std::uint8_t> height, normal;
+    ASSERT_EQ(io::read_file(test::asset("details/scar_height.png"), &height), "");
+    ASSERT_EQ(io::read_file(test::asset("details/RibsNormal.png"), &normal), "");
+    dir.write("h.png", height);
+    dir.write("n.png", normal);
+    const std::string obj =
+        "mtllib m.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+        "usemtl a\nf 1/1 2/2 3/3\n";
+    dir.write("q.obj", obj);
+    const int normal_slot = static_cast<int>(Channel::Normal);
+    const int height_slot = static_cast<int>(Channel::Height);
+    struct Case {
+        const char* mtl;
+        bool normal, height;
+    } cases[] = {{"newmtl a\nbump h.png\n", false, true},
+                 {"newmtl a\nbump n.png\n", true, false},
+                 {"newmtl a\nnorm n.png\nbump h.png\n", true, true},
+                 {"newmtl a\nmap_Bump -bm 1 n.png\n", true, false},
+                 {"newmtl a\nnorm n.png\ndisp h.png\n", true, true}};
+    for (const Case& c : cases) {
+        dir.write("m.mtl", std::string(c.mtl));
+        io::Model m;
+        ASSERT_EQ(io::load_model(dir.file("q.obj"), &m), "") << c.mtl;
+        const Material& mat = m.scene.materials[0];
+        const auto name_of = [&](int slot) {
+            const int i = mat.channels[static_cast<std::size_t>(slot)].image;
+            return i < 0 ? std::string() : m.images[static_cast<std::size_t>(i)].name;
+        };
+        EXPECT_EQ(name_of(normal_slot), c.normal ? "n.png" : "") << c.mtl;
+        EXPECT_EQ(name_of(height_slot), c.height ? "h.png" : "") << c.mtl;
+        EXPECT_EQ(m.scene.primitives[0].corner_tangents.empty(), !c.normal) << c.mtl;
+    }
 }
 
 }  // namespace

@@ -156,26 +156,11 @@ bool Document::redo() {
 }
 
 const LoadedDetail& Document::detail_of(const io::ProjectStitch& stitch) {
-    const std::string path = io::resolve_path(project(), stitch.detail);
-    auto it = details_.find(path);
-    if (it == details_.end()) {
-        auto d = std::make_unique<LoadedDetail>();
-        d->path = path;
-        io::ImageFileInfo info;
-        d->error = io::read_image(path, &d->image, &info);
-        it = details_.emplace(path, std::move(d)).first;
-    }
-    LoadedDetail& d = *it->second;
-    if (d.error.empty()) {
-        const bool colour = is_colour_channel(stitch.options.target);
-        bool& ready = colour ? d.colour_ready : d.data_ready;
-        if (!ready) {
-            const std::string e = prepare_detail(d.image, colour, colour ? &d.colour : &d.data);
-            if (!e.empty()) d.error = path + ": " + e;
-            ready = true;
-        }
-    }
-    return d;
+    return details_.image(io::resolve_path(project(), stitch.detail));
+}
+
+const LoadedDetail& Document::image_of(const std::string& project_path) {
+    return details_.image(io::resolve_path(project(), project_path));
 }
 
 std::string Document::add_stitch(const std::string& image_path, const Box& box, int* index) {
@@ -195,41 +180,57 @@ std::string Document::add_stitch(const std::string& image_path, const Box& box, 
     return {};
 }
 
-std::vector<StitchLayer> Document::collect_layers(std::vector<int>* owners,
-                                                  std::map<int, std::string>* errors) {
-    const io::Project& p = project();
-    std::vector<StitchLayer> layers;
-    owners->clear();
-    errors->clear();
-    for (std::size_t i = 0; i < p.stitches.size(); ++i) {
-        const io::ProjectStitch& s = p.stitches[i];
-        if (!s.visible) continue;
-        const LoadedDetail& d = detail_of(s);
-        if (!d.error.empty()) {
-            (*errors)[static_cast<int>(i)] = d.error;
-            continue;
-        }
-        const std::string bad = validate_layer(s.box, s.options);
-        if (!bad.empty()) {
-            (*errors)[static_cast<int>(i)] = bad;
-            continue;
-        }
-        StitchLayer layer;
-        layer.detail = is_colour_channel(s.options.target) ? &d.colour : &d.data;
-        layer.box = s.box;
-        layer.options = s.options;
-        layers.push_back(layer);
-        owners->push_back(static_cast<int>(i));
+std::string Document::add_map(int index, const std::string& image_path, MapKind* kind) {
+    if (!loaded() || index < 0 || index >= static_cast<int>(project().stitches.size()))
+        return "select a stitch first";
+    std::error_code ec;
+    const std::string absolute = fs::absolute(image_path, ec).lexically_normal().string();
+    const LoadedDetail& d = details_.image(absolute);
+    if (!d.error.empty()) return d.error;
+    io::Project next = project();
+    io::ProjectMap m;
+    m.image = io::relative_path(next.directory, absolute);
+    m.kind = app::guess_map_kind(absolute, d.image);
+    if (kind) *kind = m.kind;
+    next.stitches[static_cast<std::size_t>(index)].maps.push_back(m);
+    edit(std::move(next), true);
+    return {};
+}
+
+std::string Document::set_mask(int index, const std::string& image_path) {
+    if (!loaded() || index < 0 || index >= static_cast<int>(project().stitches.size()))
+        return "select a stitch first";
+    std::error_code ec;
+    const std::string absolute = fs::absolute(image_path, ec).lexically_normal().string();
+    const LoadedDetail& d = details_.image(absolute);
+    if (!d.error.empty()) return d.error;
+    io::Project next = project();
+    next.stitches[static_cast<std::size_t>(index)].mask =
+        io::relative_path(next.directory, absolute);
+    edit(std::move(next), true);
+    return {};
+}
+
+app::CollectedLayers Document::collect_layers() {
+    app::CollectedLayers c = app::collect_layers(project(), scene(), details_);
+    // Pyramids of old strengths, masks or images pile up as the artist edits; drop them now and
+    // then. Both previews compare layers by pyramid pointer, so they start afresh.
+    if (details_.trim(32)) {
+        preview_->reset();
+        if (draft_) draft_->reset();
+        previewed_revision_ = drafted_revision_ = 0;
     }
-    return layers;
+    return c;
 }
 
 bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
     if (!loaded() || previewed_revision_ == revision_) return false;
     previewed_revision_ = revision_;
-    const std::vector<StitchLayer> layers = collect_layers(&report_stitches_, &stitch_errors_);
+    app::CollectedLayers c = collect_layers();
+    report_stitches_ = std::move(c.owners);
+    stitch_errors_ = std::move(c.errors);
     const auto t0 = std::chrono::steady_clock::now();
-    report_ = preview_->update(layers, dirty);
+    report_ = preview_->update(c.layers, dirty);
     last_stitch_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return true;
@@ -239,11 +240,9 @@ bool Document::update_draft(std::vector<std::pair<int, Rect>>* dirty) {
     if (!draft_ || drafted_revision_ == revision_) return false;
     drafted_revision_ = revision_;
     // The panels keep showing the last exact stitch's report, owners and errors.
-    std::vector<int> owners;
-    std::map<int, std::string> errors;
-    const std::vector<StitchLayer> layers = collect_layers(&owners, &errors);
+    const app::CollectedLayers c = collect_layers();
     const auto t0 = std::chrono::steady_clock::now();
-    draft_->update(layers, dirty);
+    draft_->update(c.layers, dirty);
     last_draft_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return true;
@@ -263,8 +262,12 @@ std::string Document::save(const std::string& path) {
     if (dir != p.directory) {
         // Keep every path pointing at the same file from the new folder.
         p.model = io::relative_path(dir, io::resolve_path(p, p.model));
-        for (io::ProjectStitch& s : p.stitches)
+        for (io::ProjectStitch& s : p.stitches) {
             s.detail = io::relative_path(dir, io::resolve_path(p, s.detail));
+            if (!s.mask.empty()) s.mask = io::relative_path(dir, io::resolve_path(p, s.mask));
+            for (io::ProjectMap& m : s.maps)
+                m.image = io::relative_path(dir, io::resolve_path(p, m.image));
+        }
         p.directory = dir;
     }
     const std::string err = io::save_project(absolute, p);

@@ -13,6 +13,7 @@
 
 #include "bake.h"
 #include "editor/history.h"
+#include "layers.h"
 #include "texstitch/io/image_io.h"
 #include "texstitch/io/model.h"
 #include "texstitch/io/project.h"
@@ -21,15 +22,8 @@
 
 namespace texstitch::editor {
 
-// A detail image as the editor holds it: decoded once, prepared for colour and data targets on
-// demand.
-struct LoadedDetail {
-    std::string path;  // absolute
-    Image image;
-    DetailPyramid colour, data;
-    bool colour_ready = false, data_ready = false;
-    std::string error;  // why it could not be read ("" when fine)
-};
+// A detail image as the editor holds it: decoded once (path absolute; error "" when fine).
+using LoadedDetail = app::DetailCache::Source;
 
 class Document {
   public:
@@ -63,9 +57,17 @@ class Document {
 
     // The detail a stitch uses (loaded on first use; check ->error).
     const LoadedDetail& detail_of(const io::ProjectStitch& stitch);
+    // Any image a stitch names (a further map, the mask), by its path in the project.
+    const LoadedDetail& image_of(const std::string& project_path);
     // Adds a stitch on top of the stack showing `image_path` in `box`, as a new undo step.
     // Returns "" or the image's error (nothing is added then).
     std::string add_stitch(const std::string& image_path, const Box& box, int* index);
+
+    // Adds the image as a further map of stitch `index` (its kind guessed from the file: see
+    // app::guess_map_kind), or sets the stitch's mask; each a new undo step. Returns "" or the
+    // image's error (nothing changes then).
+    std::string add_map(int index, const std::string& image_path, MapKind* kind);
+    std::string set_mask(int index, const std::string& image_path);
 
     // Re-stitches what changed since the last call (nothing when nothing did). `dirty`
     // receives the texel rects of the images that changed, for upload. Returns true if it ran.
@@ -111,10 +113,9 @@ class Document {
     int draft_scale_ = 1;
     std::uint64_t drafted_revision_ = 0;
     // The visible, appliable stitches as layers (errors recorded per stitch), for either preview.
-    std::vector<StitchLayer> collect_layers(std::vector<int>* owners,
-                                            std::map<int, std::string>* errors);
+    app::CollectedLayers collect_layers();
     double last_draft_ms_ = 0.0;
-    std::map<std::string, std::unique_ptr<LoadedDetail>> details_;
+    app::DetailCache details_;
     std::string project_path_;
     std::string saved_json_;
     std::uint64_t revision_ = 1, previewed_revision_ = 0;

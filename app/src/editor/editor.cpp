@@ -132,6 +132,10 @@ struct Editor::Ui {
     bool ask_source_dir = false;
     std::string export_folder;
     std::string source_dir_message;
+    // The stitch an AddMap or ChooseMask dialog is for.
+    int map_stitch = -1;
+    // Which boxes the viewport draws.
+    BoxesShown boxes = BoxesShown::All;
     // Per detail path: the renderer's texture id.
     std::map<std::string, int> detail_ids;
     // Keep-aspect per stitch name (UI state, not saved).
@@ -478,6 +482,14 @@ void Editor::request_quit() {
 // ---------------------------------------------------------------------------------------------
 // Stitch operations
 
+void Editor::set_boxes_shown(BoxesShown shown) {
+    ui_->boxes = shown;
+}
+
+BoxesShown Editor::boxes_shown() const {
+    return ui_->boxes;
+}
+
 void Editor::add_stitch_at_view_centre(const std::string& image) {
     if (following_) end_follow(true);
     io::ImageFileInfo header;
@@ -646,6 +658,9 @@ void Editor::frame() {
         const io::Project& p = document_.project();
         for (std::size_t i = 0; i < p.stitches.size(); ++i) {
             if (!p.stitches[i].visible && static_cast<int>(i) != selected_) continue;
+            if (ui_->boxes == BoxesShown::None ||
+                (ui_->boxes == BoxesShown::Selected && static_cast<int>(i) != selected_))
+                continue;
             engine::BoxOverlay o;
             o.box = p.stitches[i].box;
             o.detail = detail_texture(p.stitches[i]);
@@ -712,6 +727,15 @@ void Editor::menu_bar() {
         ImGui::MenuItem("Lit (normal maps)", "L", &view_.lit);
         ImGui::MenuItem("Wireframe", "Z", &view_.wireframe);
         ImGui::MenuItem("Grid", "G", &view_.grid);
+        if (ImGui::BeginMenu("Boxes")) {
+            if (ImGui::MenuItem("All", "B", ui_->boxes == BoxesShown::All))
+                ui_->boxes = BoxesShown::All;
+            if (ImGui::MenuItem("Selected only", "B", ui_->boxes == BoxesShown::Selected))
+                ui_->boxes = BoxesShown::Selected;
+            if (ImGui::MenuItem("None (see the result)", "B", ui_->boxes == BoxesShown::None))
+                ui_->boxes = BoxesShown::None;
+            ImGui::EndMenu();
+        }
         if (ImGui::BeginMenu("Background")) {
             const char* names[] = {"Dark grey", "Mid grey", "Light grey", "Black", "White"};
             const glm::vec3 colours[] = {{0.20f, 0.21f, 0.23f},
@@ -801,7 +825,10 @@ void Editor::layers_panel() {
         const bool bad = errors.count(i) != 0;
         if (bad) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
         if (!s.visible) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.55f, 0.55f, 1.0f));
-        const std::string label = s.name + "   [" + channel_name(s.options.target) + "]";
+        std::string channels = channel_name(s.options.target);
+        for (const io::ProjectMap& m : s.maps)
+            channels += std::string(" + ") + map_kind_name(m.kind);
+        const std::string label = s.name + "   [" + channels + "]";
         if (ImGui::Selectable(label.c_str(), selected_ == i)) select(i);
         if (!s.visible) ImGui::PopStyleColor();
         if (bad) ImGui::PopStyleColor();
@@ -838,24 +865,120 @@ void Editor::stitch_panel() {
     };
     ImGui::PushItemWidth(-90.0f);
     track(ImGui::InputText("Name", &s.name));
-    ImGui::TextDisabled("Detail");
-    ImGui::SameLine(0, 6);
-    ImGui::TextWrapped("%s", s.detail.c_str());
-    const LoadedDetail& d = document_.detail_of(s);
-    if (!d.error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", d.error.c_str());
-
-    if (ImGui::CollapsingHeader("Stitch", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const ImVec4 red(1, 0.45f, 0.4f, 1);
+    const char* blends[kBlendModeCount];
+    for (int b = 0; b < kBlendModeCount; ++b)
+        blends[b] = blend_mode_name(static_cast<BlendMode>(b));
+    // Kinds a map can be: every one but Auto (the stitch's own detail may be Auto).
+    const char* kinds[kMapKindCount];
+    for (int k = 0; k < kMapKindCount; ++k) kinds[k] = map_kind_name(static_cast<MapKind>(k));
+    const auto strength_and_convention = [&](MapKind kind, Channel target, float* strength,
+                                             bool* directx) {
+        if (kind == MapKind::Height && target == Channel::Normal) {
+            track(ImGui::SliderFloat("Strength", strength, 0.0f, 20.0f, "%.2f %%",
+                                     ImGuiSliderFlags_Logarithmic));
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("Relief height of white over black, in percent of the box width");
+        }
+        if (kind == MapKind::Normal) {
+            int c = *directx ? 1 : 0;
+            const char* conventions[] = {"OpenGL (+Y up)", "DirectX (+Y down)"};
+            if (ImGui::Combo("Convention", &c, conventions, 2)) {
+                *directx = c == 1;
+                track(true);
+            }
+        }
+    };
+    if (ImGui::CollapsingHeader("Maps", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextWrapped("%s", s.detail.c_str());
+        const LoadedDetail& d = document_.detail_of(s);
+        if (!d.error.empty()) ImGui::TextColored(red, "%s", d.error.c_str());
+        int kind = static_cast<int>(s.options.source);
+        if (ImGui::Combo("Holds", &kind, kinds, kMapKindCount)) {
+            s.options.source = static_cast<MapKind>(kind);
+            if (!map_fits_channel(s.options.source, s.options.target))
+                s.options.target = default_channel(s.options.source);
+            track(true);
+        }
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("What the detail image holds; auto: what its target channel holds");
         int target = static_cast<int>(s.options.target);
         const char* channels[kChannelCount];
         for (int c = 0; c < kChannelCount; ++c) channels[c] = channel_name(static_cast<Channel>(c));
         if (ImGui::Combo("Target", &target, channels, kChannelCount)) {
             s.options.target = static_cast<Channel>(target);
+            if (!map_fits_channel(s.options.source, s.options.target))
+                s.options.source = MapKind::Auto;
             track(true);
         }
+        strength_and_convention(resolve_map_kind(s.options.source, s.options.target),
+                                s.options.target, &s.options.bump_strength,
+                                &s.options.normal_directx);
+        int remove = -1;
+        for (std::size_t m = 0; m < s.maps.size(); ++m) {
+            io::ProjectMap& map = s.maps[m];
+            ImGui::PushID(static_cast<int>(m));
+            ImGui::Separator();
+            int k = static_cast<int>(map.kind) - 1;
+            if (ImGui::Combo("Map", &k, kinds + 1, kMapKindCount - 1)) {
+                map.kind = static_cast<MapKind>(k + 1);
+                track(true);
+            }
+            ImGui::SameLine();
+            if (ImGui::SmallButton("x")) remove = static_cast<int>(m);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Remove this map from the stitch");
+            ImGui::TextWrapped("%s", map.image.c_str());
+            const LoadedDetail& md = document_.image_of(map.image);
+            if (!md.error.empty()) ImGui::TextColored(red, "%s", md.error.c_str());
+            track(ImGui::SliderFloat("Opacity", &map.opacity, 0.0f, 1.0f, "%.2f"));
+            if (map.kind != MapKind::Normal) {
+                int b = static_cast<int>(map.blend);
+                if (ImGui::Combo("Blend", &b, blends, kBlendModeCount)) {
+                    map.blend = static_cast<BlendMode>(b);
+                    track(true);
+                }
+            }
+            strength_and_convention(
+                map.kind, map.kind == MapKind::Height ? Channel::Normal : default_channel(map.kind),
+                &map.strength, &map.directx);
+            ImGui::PopID();
+        }
+        if (remove >= 0) {
+            s.maps.erase(s.maps.begin() + remove);
+            changed = true;
+            gesture = 0;
+        }
+        ImGui::Separator();
+        if (ImGui::Button("Add map...")) {
+            ui_->map_stitch = selected_;
+            ui_->browser.open(FileBrowser::Purpose::AddMap, document_.project().directory);
+        }
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(
+                "Another map of the same stitch (normal, roughness, ...): same box, mask and "
+                "fades");
+        ImGui::SameLine();
+        if (ImGui::Button("Mask...")) {
+            ui_->map_stitch = selected_;
+            ui_->browser.open(FileBrowser::Purpose::ChooseMask, document_.project().directory);
+        }
+        if (!s.mask.empty()) {
+            ImGui::SameLine();
+            if (ImGui::SmallButton("No mask")) {
+                s.mask.clear();
+                changed = true;
+                gesture = 0;
+            }
+            ImGui::TextDisabled("Mask");
+            ImGui::SameLine(0, 6);
+            ImGui::TextWrapped("%s", s.mask.c_str());
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Stitch", ImGuiTreeNodeFlags_DefaultOpen)) {
         track(ImGui::SliderFloat("Opacity", &s.options.opacity, 0.0f, 1.0f, "%.2f"));
         int blend = static_cast<int>(s.options.blend);
-        const char* blends[] = {"over", "multiply", "screen", "overlay", "add"};
-        if (ImGui::Combo("Blend", &blend, blends, 5)) {
+        if (ImGui::Combo("Blend", &blend, blends, kBlendModeCount)) {
             s.options.blend = static_cast<BlendMode>(blend);
             track(true);
         }
@@ -1362,6 +1485,14 @@ void Editor::modals() {
             case FileBrowser::Purpose::ExportFolder:
                 do_export(path, false);
                 break;
+            case FileBrowser::Purpose::AddMap:
+            case FileBrowser::Purpose::ChooseMask: {
+                const bool mask = ui_->browser.purpose() == FileBrowser::Purpose::ChooseMask;
+                const std::string e = mask ? document_.set_mask(ui_->map_stitch, path)
+                                           : document_.add_map(ui_->map_stitch, path, nullptr);
+                if (!e.empty()) error(e);
+                break;
+            }
         }
     }
     if (ui_->ask_unsaved) {
@@ -1451,6 +1582,7 @@ void Editor::shortcuts() {
     if (pressed('G')) view_.grid = !view_.grid;
     if (pressed('Z')) view_.wireframe = !view_.wireframe;
     if (pressed('L')) view_.lit = !view_.lit;
+    if (pressed('B')) ui_->boxes = static_cast<BoxesShown>((static_cast<int>(ui_->boxes) + 1) % 3);
     if (pressed('C')) {
         if (following_)
             end_follow(true);

@@ -27,6 +27,10 @@ struct LogEntry {
     std::string text;
 };
 
+// Which texture cubes the viewport draws: all, only the selected one, or none (to look at the
+// result alone). B cycles through them.
+enum class BoxesShown { All, Selected, None };
+
 // Timings of the latest frame, in milliseconds.
 struct FrameStats {
     double frame_ms = 0.0;   // the whole frame: UI, stitch, upload and GL drawing (with glFinish)
@@ -71,6 +75,8 @@ class Editor {
     Document& document() { return document_; }
     engine::OrbitCamera& camera() { return camera_; }
     engine::ViewSettings& view_settings() { return view_; }
+    void set_boxes_shown(BoxesShown shown);
+    BoxesShown boxes_shown() const;
     engine::Renderer& renderer() { return *renderer_; }
     int selected() const { return selected_; }
     void select(int stitch);

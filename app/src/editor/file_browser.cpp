@@ -24,6 +24,10 @@ const char* title_of(FileBrowser::Purpose p) {
             return "Save project as###filebrowser";
         case FileBrowser::Purpose::ExportFolder:
             return "Export textures into a folder###filebrowser";
+        case FileBrowser::Purpose::AddMap:
+            return "Add a map to the stitch###filebrowser";
+        case FileBrowser::Purpose::ChooseMask:
+            return "Choose the stitch's mask###filebrowser";
     }
     return "###filebrowser";
 }
@@ -40,6 +44,8 @@ std::vector<std::string> FileBrowser::extensions(Purpose purpose) {
         case Purpose::OpenFile:
             return {".gltf", ".glb", ".obj", ".json"};
         case Purpose::AddImage:
+        case Purpose::AddMap:
+        case Purpose::ChooseMask:
             return {".png", ".jpg", ".jpeg", ".tga", ".tif", ".tiff", ".exr", ".bmp"};
         case Purpose::SaveProject:
             return {".json"};

@@ -26,6 +26,10 @@ class LivePreview {
     const StackReport& update(const std::vector<StitchLayer>& layers,
                               std::vector<std::pair<int, Rect>>* dirty = nullptr);
 
+    // Forgets the previous layers and restores the sources: the next update() stitches every
+    // layer afresh. For when the details previous layers pointed at were freed.
+    void reset();
+
     const std::vector<Image>& images() const { return images_; }
     const std::vector<Image>& sources() const { return sources_; }
 

@@ -9,11 +9,28 @@
 
 namespace texstitch::io {
 
+// One more map of a detail material (docs/detail-maps.md): it lands in the channel its kind
+// names, with the stitch's box, mask and fades.
+struct ProjectMap {
+    MapKind kind = MapKind::Normal;
+    std::string image;     // as written in the file: relative to the project file
+    float opacity = 1.0f;  // times the stitch's opacity
+    BlendMode blend = BlendMode::Over;
+    float strength = 1.0f;  // height maps stamped into a normal map: see StitchOptions
+    bool directx = false;   // normal maps: green points down
+    bool operator==(const ProjectMap& o) const {
+        return kind == o.kind && image == o.image && opacity == o.opacity && blend == o.blend &&
+               strength == o.strength && directx == o.directx;
+    }
+};
+
 struct ProjectStitch {
     std::string name;
     std::string detail;  // as written in the file: relative to the project file
     Box box;
-    StitchOptions options;
+    StitchOptions options;         // options.target and options.source describe `detail`
+    std::vector<ProjectMap> maps;  // further maps of the same stitch
+    std::string mask;     // optional coverage mask for every map, relative to the project file
     bool visible = true;  // hidden stitches are kept but not baked
 };
 
