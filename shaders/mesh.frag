@@ -7,11 +7,20 @@ in vec2 v_uv;
 in vec2 v_normal_uv;
 in vec3 v_position;
 in vec4 v_tangent;
+in vec2 v_metal_rough_uv;
+in vec2 v_occlusion_uv;
+in vec2 v_emissive_uv;
 
 uniform sampler2D u_base_color;  // an sRGB texture: sampling returns linear values
 uniform sampler2D u_normal_map;  // raw data, glTF convention (+X right, +Y up, OpenGL)
 uniform bool u_has_texture;
 uniform bool u_has_normal_map;
+uniform sampler2D u_metal_rough;  // raw data: roughness in G, metallic in B
+uniform sampler2D u_occlusion;    // raw data: occlusion in R
+uniform sampler2D u_emissive;     // an sRGB texture
+uniform bool u_has_metal_rough;
+uniform bool u_has_occlusion;
+uniform bool u_has_emissive;
 uniform vec4 u_base_factor;      // linear
 uniform bool u_lit;
 uniform vec3 u_eye;
@@ -48,7 +57,23 @@ void main() {
         vec3 key = normalize(to_eye + vec3(0.3, 0.6, 0.2));
         float diffuse = max(dot(n, key), 0.0);
         float fill = 0.5 + 0.5 * n.y;
-        colour = base.rgb * (0.25 * fill + 0.85 * diffuse);
+        float ambient = 0.25 * fill;
+        // Occlusion darkens the fill light only, as glTF viewers do.
+        if (u_has_occlusion) ambient *= texture(u_occlusion, v_occlusion_uv).r;
+        colour = base.rgb * (ambient + 0.85 * diffuse);
+        if (u_has_metal_rough) {
+            // A highlight whose size and strength follow the roughness, tinted by the base
+            // colour where the surface is metal: enough to see a stamped roughness or metallic
+            // change, not a physically based renderer.
+            vec2 mr = texture(u_metal_rough, v_metal_rough_uv).gb;
+            float smooth_ = 1.0 - mr.x;
+            vec3 h = normalize(key + to_eye);
+            float spec = pow(max(dot(n, h), 0.0), mix(4.0, 256.0, smooth_ * smooth_)) *
+                         smooth_ * smooth_ * 0.6;
+            colour = mix(colour, base.rgb * (ambient + 0.5 * diffuse), mr.y) +
+                     spec * mix(vec3(1.0), base.rgb, mr.y);
+        }
     }
+    if (u_has_emissive) colour += texture(u_emissive, v_emissive_uv).rgb;
     frag_color = vec4(linear_to_srgb(clamp(colour, 0.0, 1.0)), 1.0);
 }

@@ -53,7 +53,7 @@ if(OSMESA_LIBRARY)
   target_link_libraries(texstitch_offscreen PUBLIC ${OSMESA_LIBRARY} texstitch::io texstitch::stitch PRIVATE texstitch_warnings)
 
   add_executable(test_engine engine/test_viewport.cpp)
-  target_compile_definitions(test_engine PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  target_compile_definitions(test_engine PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}"
                                                  TEXSTITCH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_link_libraries(test_engine PRIVATE texstitch_offscreen texstitch_test_support texstitch::engine texstitch_bake GTest::gtest_main texstitch_warnings)
   gtest_discover_tests(test_engine PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
@@ -68,6 +68,6 @@ else()
 endif()
 
 add_executable(test_editor editor/test_placement.cpp editor/test_document.cpp)
-target_compile_definitions(test_editor PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(test_editor PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
 target_link_libraries(test_editor PRIVATE texstitch_editor_core texstitch_test_support GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_editor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)

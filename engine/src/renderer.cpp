@@ -193,6 +193,8 @@ struct Renderer::Impl {
     GLuint program = 0;
     GLint u_view_projection = -1, u_base_color = -1, u_has_texture = -1, u_base_factor = -1,
           u_lit = -1, u_eye = -1, u_normal_map = -1, u_has_normal_map = -1;
+    // Metallic-roughness, occlusion and emissive: samplers on units 2, 3, 4, and their flags.
+    GLint u_extra[3] = {-1, -1, -1}, u_has_extra[3] = {-1, -1, -1};
     GLuint overlay = 0;
     GLint o_matrix = -1, o_texture = -1, o_texture_mode = -1, o_tint = -1;
     GLuint stream_vao = 0, stream_vbo = 0;  // overlay geometry, refilled per draw
@@ -299,6 +301,13 @@ std::string Renderer::init() {
     m.u_has_texture = glGetUniformLocation(p, "u_has_texture");
     m.u_normal_map = glGetUniformLocation(p, "u_normal_map");
     m.u_has_normal_map = glGetUniformLocation(p, "u_has_normal_map");
+    const char* extra[3][2] = {{"u_metal_rough", "u_has_metal_rough"},
+                               {"u_occlusion", "u_has_occlusion"},
+                               {"u_emissive", "u_has_emissive"}};
+    for (int e = 0; e < 3; ++e) {
+        m.u_extra[e] = glGetUniformLocation(p, extra[e][0]);
+        m.u_has_extra[e] = glGetUniformLocation(p, extra[e][1]);
+    }
     m.u_base_factor = glGetUniformLocation(p, "u_base_factor");
     m.u_lit = glGetUniformLocation(p, "u_lit");
     m.u_eye = glGetUniformLocation(p, "u_eye");
@@ -344,6 +353,10 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
     for (const Primitive& p : scene.primitives) {
         const TextureBinding* base = binding_of(scene, p.material, Channel::BaseColor);
         const TextureBinding* normal = binding_of(scene, p.material, Channel::Normal);
+        const TextureBinding* metal_rough =
+            binding_of(scene, p.material, Channel::MetallicRoughness);
+        const TextureBinding* occlusion = binding_of(scene, p.material, Channel::Occlusion);
+        const TextureBinding* emissive = binding_of(scene, p.material, Channel::Emissive);
         // A normal-mapped primitive is drawn per corner with the tangent frame the stitch uses
         // (the file's, or generated the same way), so the relief shows as it was stamped.
         std::vector<glm::vec4> tangents;
@@ -357,7 +370,7 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
         std::vector<float> vertices;
         std::vector<std::uint32_t> draw_indices;
         const std::size_t count = per_corner ? p.indices.size() : p.positions.size();
-        vertices.reserve(count * 14);
+        vertices.reserve(count * 20);
         for (std::size_t k = 0; k < count; ++k) {
             const std::size_t v = per_corner ? p.indices[k] : k;
             const glm::vec3 pos = p.positions[v];
@@ -368,8 +381,11 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
             const glm::vec2 uv = uv_of(p, base, v);
             const glm::vec2 nuv = uv_of(p, normal, v);
             const glm::vec4 t = per_corner ? tangents[k] : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
-            vertices.insert(vertices.end(), {pos.x, pos.y, pos.z, n.x, n.y, n.z, uv.x, uv.y, nuv.x,
-                                             nuv.y, t.x, t.y, t.z, t.w});
+            const glm::vec2 muv = uv_of(p, metal_rough, v), ouv = uv_of(p, occlusion, v),
+                            euv = uv_of(p, emissive, v);
+            vertices.insert(vertices.end(),
+                            {pos.x, pos.y, pos.z, n.x, n.y,   n.z,   uv.x,  uv.y,  nuv.x, nuv.y,
+                             t.x,   t.y,   t.z,   t.w, muv.x, muv.y, ouv.x, ouv.y, euv.x, euv.y});
         }
         if (per_corner) {
             draw_indices.resize(p.indices.size());
@@ -414,10 +430,10 @@ void Renderer::set_scene(const Scene& scene, const std::vector<Image>& images) {
         glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                      static_cast<GLsizeiptr>(element_indices.size() * sizeof(std::uint32_t)),
                      element_indices.data(), GL_STATIC_DRAW);
-        const GLsizei stride = 14 * sizeof(float);
-        const GLuint sizes[5] = {3, 3, 2, 2, 4};
+        const GLsizei stride = 20 * sizeof(float);
+        const GLuint sizes[8] = {3, 3, 2, 2, 4, 2, 2, 2};
         std::size_t offset = 0;
-        for (GLuint a = 0; a < 5; ++a) {
+        for (GLuint a = 0; a < 8; ++a) {
             glEnableVertexAttribArray(a);
             glVertexAttribPointer(a, static_cast<GLint>(sizes[a]), GL_FLOAT, GL_FALSE, stride,
                                   reinterpret_cast<const void*>(offset * sizeof(float)));
@@ -601,6 +617,7 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
     glUniform1i(m.u_lit, view.lit ? 1 : 0);
     glUniform1i(m.u_base_color, 0);
     glUniform1i(m.u_normal_map, 1);
+    for (int e = 0; e < 3; ++e) glUniform1i(m.u_extra[e], 2 + e);
     for (const Impl::Mesh& mesh : m.meshes) {
         const Material* mat =
             mesh.material >= 0 && mesh.material < static_cast<int>(m.materials.size())
@@ -608,9 +625,11 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
                 : nullptr;
         const glm::vec4 factor = mat ? mat->base_color_factor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
         glUniform4f(m.u_base_factor, factor.r, factor.g, factor.b, factor.a);
-        bool has[2] = {false, false};
-        const Channel channels[2] = {Channel::BaseColor, Channel::Normal};
-        for (int unit = 0; unit < 2; ++unit) {
+        bool has[5] = {false, false, false, false, false};
+        const Channel channels[5] = {Channel::BaseColor, Channel::Normal,
+                                     Channel::MetallicRoughness, Channel::Occlusion,
+                                     Channel::Emissive};
+        for (int unit = 0; unit < 5; ++unit) {
             const TextureBinding* b =
                 mat ? &mat->channels[static_cast<int>(channels[unit])] : nullptr;
             const GLuint tex = b ? m.shown(b->image) : 0;
@@ -624,11 +643,14 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
         }
         glUniform1i(m.u_has_texture, has[0] ? 1 : 0);
         glUniform1i(m.u_has_normal_map, has[1] ? 1 : 0);
+        for (int e = 0; e < 3; ++e) glUniform1i(m.u_has_extra[e], has[2 + e] ? 1 : 0);
         glBindVertexArray(mesh.vao);
         glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
     }
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    for (int unit = 4; unit >= 1; --unit) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
     glActiveTexture(GL_TEXTURE0);
     glDisable(GL_POLYGON_OFFSET_FILL);
 

@@ -136,6 +136,42 @@ TEST(cli, single_stitch_bake_writes_only_the_changed_texture_with_a_json_summary
     EXPECT_EQ(before, after);
 }
 
+TEST(cli, one_stitch_with_several_maps_lands_each_in_its_channel) {
+    test::TempDir t;
+    const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
+    Result r =
+        run("bake --model " + q(bottle) + " --detail " + q(test::asset("details/scar_height.png")) +
+                " --target normal --kind height --strength 3 --map roughness=" +
+                q(test::asset("details/scar_height.png")) + " --mask " +
+                q(test::asset("details/scar_height.png")) +
+                " --center 0,0,0.06 --size 0.03,0.12,0.05 --json -o " + q(t.file("out")),
+            t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["stitches"].size(), 2u);
+    EXPECT_EQ(j["stitches"][0]["target"], "normal");
+    EXPECT_EQ(j["stitches"][0]["kind"], "height");
+    EXPECT_EQ(j["stitches"][1]["target"], "metallicRoughness");
+    EXPECT_EQ(j["stitches"][1]["kind"], "roughness");
+    EXPECT_TRUE(std::filesystem::exists(t.file("out/WaterBottle_normal.png")));
+    EXPECT_TRUE(std::filesystem::exists(t.file("out/WaterBottle_occlusionRoughnessMetallic.png")));
+    EXPECT_FALSE(std::filesystem::exists(t.file("out/WaterBottle_baseColor.png")));
+    // Maps that do not fit, or do not parse, are usage errors.
+    r = run("bake --model " + q(bottle) + " --detail " + q(test::asset("details/scar_normal.png")) +
+                " --kind normal --center 0,0,0.06 --size 0.03,0.12,0.05 -o " + q(t.file("out2")),
+            t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("cannot be stamped into the baseColor channel"), std::string::npos)
+        << r.err;
+    r = run("bake --model " + q(bottle) +
+                " --detail x.png --map shiny=x.png --center 0,0,0 "
+                "--size 1,1,1 -o " +
+                q(t.file("out3")),
+            t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--map must be KIND=IMAGE"), std::string::npos) << r.err;
+}
+
 TEST(cli, project_bake_refuses_the_sources_folder_unless_told) {
     test::TempDir t;
     // A project next to copies of BoxTextured's files.

@@ -3,12 +3,15 @@
 // padding in the incremental re-stitch).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <random>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "editor/document.h"
+#include "support/temp_dir.h"
+#include "texstitch/io/project.h"
 
 namespace texstitch {
 namespace {
@@ -65,6 +68,101 @@ TEST(document, live_preview_after_random_edits_equals_a_full_stitch) {
     const std::vector<Image> expected = full_stitch(doc);
     EXPECT_TRUE(doc.preview_images()[0].pixels == expected[0].pixels);
     EXPECT_FALSE(doc.modified());
+}
+
+// A detail material on a normal-mapped model: the preview of every edit (box, strength, kind,
+// opacity, mask, adding and removing maps) equals a full stitch of the same layers, made from a
+// fresh cache, and the document saves and reloads the maps.
+TEST(document, detail_material_edits_preview_exactly_and_round_trip) {
+    const std::string assets = TEXSTITCH_ASSETS_DIR;
+    editor::Document doc;
+    std::vector<std::string> warnings;
+    ASSERT_EQ(doc.open(assets + "/WaterBottle/glTF/WaterBottle.gltf", &warnings), "");
+    Box box;
+    box.center = {0.0f, 0.0f, 0.06f};
+    box.size = {0.03f, 0.12f, 0.05f};
+    int index = -1;
+    ASSERT_EQ(doc.add_stitch(assets + "/details/scar_normal.png", box, &index), "");
+    {
+        io::Project p = doc.project();
+        p.stitches[0].options.target = Channel::Normal;
+        doc.edit(std::move(p), false);
+    }
+    MapKind kind = MapKind::Auto;
+    ASSERT_EQ(doc.add_map(index, assets + "/details/scar_height.png", &kind), "");
+    EXPECT_EQ(kind, MapKind::Height);  // from the file name
+    EXPECT_NE(doc.add_map(index, assets + "/details/missing.png", nullptr), "");
+    ASSERT_EQ(doc.project().stitches[0].maps.size(), 1u);
+
+    const auto check = [&](int step) {
+        ASSERT_TRUE(doc.update_preview(nullptr));
+        ASSERT_TRUE(doc.stitch_errors().empty()) << doc.stitch_errors().begin()->second;
+        std::vector<Image> expected = doc.source_images();
+        app::DetailCache fresh;
+        const app::CollectedLayers c = app::collect_layers(doc.project(), doc.scene(), fresh);
+        Stitcher stitcher(doc.scene());
+        stitcher.apply(expected, c.layers);
+        for (std::size_t i = 0; i < expected.size(); ++i)
+            ASSERT_TRUE(doc.preview_images()[i].pixels == expected[i].pixels)
+                << "image " << i << " differs after edit " << step;
+    };
+    check(-1);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int step = 0; step < 24; ++step) {
+        io::Project p = doc.project();
+        io::ProjectStitch& s = p.stitches[0];
+        s.box.center += glm::vec3(u(rng), u(rng), 0.0f) * 0.004f;
+        s.box.rotation =
+            glm::normalize(glm::angleAxis(0.2f * u(rng), glm::vec3(0, 0, 1)) * s.box.rotation);
+        switch (step % 6) {
+            case 0:
+                if (!s.maps.empty())
+                    s.maps[0].kind = step % 12 == 0 ? MapKind::Roughness : MapKind::Height;
+                break;
+            case 1:
+                s.options.opacity = 0.5f + 0.5f * std::fabs(u(rng));
+                break;
+            case 2:
+                s.mask = s.mask.empty()
+                             ? io::relative_path(p.directory, assets + "/details/scar_height.png")
+                             : "";
+                break;
+            case 3:
+                if (!s.maps.empty()) s.maps[0].strength = 1.0f + 4.0f * std::fabs(u(rng));
+                s.options.normal_directx = !s.options.normal_directx;
+                break;
+            case 4: {
+                io::ProjectMap m;
+                m.kind = MapKind::Occlusion;
+                m.image = io::relative_path(p.directory, assets + "/details/scar_height.png");
+                m.blend = BlendMode::Multiply;
+                if (s.maps.size() < 3) s.maps.push_back(m);
+                break;
+            }
+            case 5:
+                if (s.maps.size() > 1) s.maps.pop_back();
+                break;
+        }
+        doc.edit(std::move(p), true);
+        check(step);
+    }
+    // Save and reload: the maps and the mask come back as they were.
+    test::TempDir dir;
+    ASSERT_EQ(doc.save(dir.file("scar.json")), "");
+    io::Project reloaded;
+    ASSERT_EQ(io::load_project(dir.file("scar.json"), &reloaded, nullptr), "");
+    const io::ProjectStitch& a = doc.project().stitches[0];
+    const io::ProjectStitch& b = reloaded.stitches[0];
+    ASSERT_EQ(a.maps.size(), b.maps.size());
+    for (std::size_t m = 0; m < a.maps.size(); ++m) {
+        EXPECT_EQ(io::resolve_path(doc.project(), a.maps[m].image),
+                  io::resolve_path(reloaded, b.maps[m].image));
+        EXPECT_EQ(a.maps[m].kind, b.maps[m].kind);
+        EXPECT_EQ(a.maps[m].strength, b.maps[m].strength);
+    }
+    EXPECT_EQ(a.mask.empty(), b.mask.empty());
+    EXPECT_TRUE(a.options == b.options);
 }
 
 }  // namespace

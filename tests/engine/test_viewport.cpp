@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "bake.h"
+#include "layers.h"
 #include "support/image_compare.h"
 #include "support/osmesa_context.h"
 #include "support/scenes.h"
@@ -210,6 +211,92 @@ TEST(engine_camera, orbit_pan_zoom_and_frame) {
     c.pan(0.1f, 0.0f);
     EXPECT_GT(glm::length(c.target - before), 0.0f);
     EXPECT_NEAR(c.target.y, before.y, 1e-5f) << "a horizontal pan at this pitch stays level";
+}
+
+// A lit, normal-mapped stitch on a real model: WaterBottle with a scar material (its normal map,
+// and a roughness map, both shaped by the scar's height as mask). The relief must show: the
+// render differs from the unstitched bottle inside the box and nowhere else, and it matches its
+// baseline.
+TEST(engine_viewport, scar_material_on_the_water_bottle_shows_its_relief) {
+    test::OffscreenContext ctx(kWidth, kHeight);
+    REQUIRE_GL(ctx);
+    const std::string assets = TEXSTITCH_ASSETS_DIR;
+    io::Model model;
+    ASSERT_EQ(io::load_model(assets + "/WaterBottle/glTF/WaterBottle.gltf", &model), "");
+    io::Project project;
+    project.directory = assets + "/details";
+    project.model = assets + "/WaterBottle/glTF/WaterBottle.gltf";
+    io::ProjectStitch scar;
+    scar.name = "scar";
+    scar.detail = "scar_normal.png";
+    scar.options.target = Channel::Normal;
+    scar.mask = "scar_height.png";
+    scar.box.center = {0.0f, 0.0f, 0.06f};
+    scar.box.rotation = glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 0, 1));
+    scar.box.size = {0.025f, 0.1f, 0.05f};
+    io::ProjectMap rough;
+    rough.kind = MapKind::Roughness;
+    rough.image = "scar_height.png";
+    rough.blend = BlendMode::Max;
+    scar.maps.push_back(rough);
+    project.stitches.push_back(scar);
+    app::DetailCache cache;
+    const app::CollectedLayers layers = app::collect_layers(project, model.scene, cache);
+    ASSERT_TRUE(layers.errors.empty()) << layers.errors.begin()->second;
+    ASSERT_EQ(layers.layers.size(), 2u);
+    std::vector<Image> images = load_images(model);
+    const std::vector<Image> sources = images;
+    Stitcher stitcher(model.scene);
+    const StackReport report = stitcher.apply(images, layers.layers);
+    ASSERT_EQ(report.changed_images.size(), 2u);  // the normal map and the packed ORM texture
+
+    engine::Renderer renderer;
+    ASSERT_EQ(renderer.init(), "");
+    renderer.set_scene(model.scene, sources);
+    engine::OrbitCamera camera;
+    camera.aspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
+    camera.target = scar.box.center - glm::vec3(0.0f, 0.0f, 0.006f);
+    camera.distance = 0.16f;
+    camera.pitch = 0.0f;
+    camera.yaw = 0.0f;
+    renderer.draw(camera, kWidth, kHeight, engine::ViewSettings{});
+    const Image plain = engine::read_framebuffer(kWidth, kHeight);
+    for (int image : report.changed_images) {
+        const Image& img = images[static_cast<std::size_t>(image)];
+        renderer.update_image(image, img, Rect{0, 0, img.width, img.height});
+    }
+    renderer.draw(camera, kWidth, kHeight, engine::ViewSettings{});
+    const Image shot = engine::read_framebuffer(kWidth, kHeight);
+
+    // Where the render changed: inside the box's outline on screen, and there a lot.
+    const glm::mat4 vp = camera.projection() * camera.view();
+    const glm::mat3 to_box = glm::mat3_cast(glm::inverse(scar.box.rotation));
+    std::size_t inside_changed = 0, outside_changed = 0;
+    for (int y = 0; y < kHeight; ++y) {
+        for (int x = 0; x < kWidth; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * kWidth + x) * 4;
+            int diff = 0;
+            for (int c = 0; c < 3; ++c)
+                diff = std::max(diff, std::abs(int(shot.pixels[i + c]) - int(plain.pixels[i + c])));
+            if (diff <= 2) continue;
+            // The pixel's ray at the box's depth, in box space (rows run down the image).
+            const glm::vec2 ndc((x + 0.5f) / kWidth * 2.0f - 1.0f,
+                                1.0f - (y + 0.5f) / kHeight * 2.0f);
+            const glm::vec4 clip_centre = vp * glm::vec4(scar.box.center, 1.0f);
+            const glm::vec4 world =
+                glm::inverse(vp) * glm::vec4(ndc, clip_centre.z / clip_centre.w, 1.0f);
+            const glm::vec3 local = to_box * (glm::vec3(world) / world.w - scar.box.center);
+            const bool inside = std::fabs(local.x) <= 0.5f * scar.box.size.x * 1.1f &&
+                                std::fabs(local.y) <= 0.5f * scar.box.size.y * 1.1f;
+            (inside ? inside_changed : outside_changed) += 1;
+        }
+    }
+    EXPECT_GT(inside_changed, 500u);
+    EXPECT_EQ(outside_changed, 0u);
+    const test::CompareResult r =
+        test::compare_with_baseline(shot, kBaselines + "/viewport_water_bottle_scar_lit.png",
+                                    kOutput, "viewport_water_bottle_scar_lit", 5, 0.001);
+    EXPECT_TRUE(r.ok) << r.message;
 }
 
 }  // namespace

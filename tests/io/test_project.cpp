@@ -98,6 +98,28 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
          "facing must be true or false"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "padding": -3}]})",
          "padding must be"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "kind": "bumpy"}]})",
+         "stitches[0].kind is 'bumpy'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "kind": "normal"}]})",
+         "a normal detail cannot be stamped into the baseColor channel"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "target": "normal", "kind": "height", "strength": -1}]})",
+         "'strength' must lie in [0, 1000]"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "normalConvention": "up"}]})",
+         "normalConvention is 'up'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": {}}]})",
+         "stitches[0].maps must be an array"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": [{"image": "n.png"}]}]})",
+         "stitches[0].maps[0] has no 'kind'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": [{"kind": "auto", "image": "n.png"}]}]})",
+         "stitches[0].maps[0].kind is 'auto'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": [{"kind": "normal"}]}]})",
+         "stitches[0].maps[0] has no 'image'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": [{"kind": "normal", "image": "n.png", "opacity": 2}]}]})",
+         "stitches[0].maps[0].opacity must lie in [0, 1]"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": [{"kind": "height", "image": "h.png", "blend": "burn"}]}]})",
+         "stitches[0].maps[0].blend is 'burn'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "mask": ""}]})",
+         "stitches[0].mask is empty"},
     };
     for (const auto& c : cases) {
         io::Project p;
@@ -108,6 +130,50 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
     io::Project p;
     EXPECT_NE(io::load_project("/nonexistent/p.json", &p, nullptr).find("not found"),
               std::string::npos);
+}
+
+TEST(project, detail_materials_read_and_save_every_map) {
+    const char* text = R"({
+      "version": 1, "model": "m.gltf",
+      "stitches": [{
+        "name": "scar", "detail": "scar_n.png", "target": "normal", "normalConvention": "directx",
+        "center": [0, 1, 0], "size": [0.1, 0.3, 0.1], "mask": "scar_mask.png",
+        "maps": [
+          {"kind": "height", "image": "scar_h.png", "strength": 4, "blend": "max"},
+          {"kind": "roughness", "image": "scar_r.png", "opacity": 0.5},
+          {"kind": "baseColor", "image": "scar_c.png", "blend": "replace"}
+        ]
+      }]
+    })";
+    io::Project p;
+    std::vector<std::string> warnings;
+    ASSERT_EQ(io::parse_project(text, "scar.json", "/proj", &p, &warnings), "");
+    EXPECT_TRUE(warnings.empty());
+    const io::ProjectStitch& s = p.stitches[0];
+    EXPECT_EQ(s.options.target, Channel::Normal);
+    EXPECT_EQ(s.options.source, MapKind::Auto);
+    EXPECT_TRUE(s.options.normal_directx);
+    EXPECT_EQ(s.mask, "scar_mask.png");
+    ASSERT_EQ(s.maps.size(), 3u);
+    EXPECT_EQ(s.maps[0].kind, MapKind::Height);
+    EXPECT_EQ(s.maps[0].strength, 4.0f);
+    EXPECT_EQ(s.maps[0].blend, BlendMode::Max);
+    EXPECT_EQ(s.maps[1].kind, MapKind::Roughness);
+    EXPECT_EQ(s.maps[1].opacity, 0.5f);
+    EXPECT_EQ(s.maps[2].blend, BlendMode::Over);  // "replace" is "over"
+    // Saved and read back: the same maps.
+    io::Project again;
+    ASSERT_EQ(io::parse_project(io::project_to_json(p), "again.json", "/proj", &again, &warnings),
+              "");
+    ASSERT_EQ(again.stitches[0].maps.size(), 3u);
+    for (std::size_t m = 0; m < 3; ++m) EXPECT_TRUE(again.stitches[0].maps[m] == s.maps[m]);
+    EXPECT_EQ(again.stitches[0].mask, s.mask);
+    EXPECT_TRUE(again.stitches[0].options == s.options);
+    // The contract's minimum still reads as it always did: no maps, no mask, kind auto.
+    ASSERT_EQ(io::parse_project(kContractExample, "shot.json", "/proj", &p, &warnings), "");
+    EXPECT_TRUE(p.stitches[0].maps.empty());
+    EXPECT_TRUE(p.stitches[0].mask.empty());
+    EXPECT_EQ(p.stitches[0].options.source, MapKind::Auto);
 }
 
 TEST(project, unknown_fields_are_kept_out_but_warned_about) {
