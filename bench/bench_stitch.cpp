@@ -55,6 +55,58 @@ BENCHMARK(BM_Stitch_2048Detail_4096Target_106kTris)
     ->UseRealTime()
     ->MinTime(2.0);
 
+// The same stamp as a normal map: a 2048^2 tangent-space detail into a 4096^2 RGB normal map, with
+// the per-texel tangent frame, the detail frame rebuilt on the surface and reoriented normal
+// mapping. The tangents are generated once, with the Stitcher.
+void BM_StitchNormal_2048Detail_4096Target_106kTris(benchmark::State& state) {
+    Scene scene = bench::cloth(230, 4096);
+    scene.materials[0].channels[static_cast<int>(Channel::Normal)] =
+        scene.materials[0].channels[static_cast<int>(Channel::BaseColor)];
+    scene.materials[0].channels[static_cast<int>(Channel::BaseColor)].image = -1;
+    StitchLayer layer;
+    layer.options.target = Channel::Normal;
+    layer.box = bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f});
+    // A bumpy detail: random normals within 40 degrees of flat.
+    Image detail = bench::random_rgba(2048, 2048, 4);
+    for (std::size_t i = 0; i < detail.pixels.size(); i += 4) {
+        detail.pixels[i] = static_cast<std::uint8_t>(96 + detail.pixels[i] / 4);
+        detail.pixels[i + 1] = static_cast<std::uint8_t>(96 + detail.pixels[i + 1] / 4);
+        detail.pixels[i + 2] = 230;
+        detail.pixels[i + 3] = 255;
+    }
+    DetailPyramid pyramid;
+    prepare_detail(detail, detail_prepare_for(layer.options), &pyramid);
+    layer.detail = &pyramid;
+    Image source = bench::random_rgba(4096, 4096, 5);
+    source.channels = 3;
+    source.encoding = Encoding::Linear;
+    source.pixels.assign(4096ull * 4096 * 3, 0);
+    for (std::size_t i = 0; i < source.pixels.size(); i += 3) {
+        source.pixels[i] = 128;
+        source.pixels[i + 1] = 128;
+        source.pixels[i + 2] = 255;
+    }
+    Stitcher stitcher(scene);
+    stitcher.set_threads(static_cast<int>(state.range(0)));
+    std::vector<Image> images{source};
+    stitcher.apply(images, {layer});
+    std::size_t texels = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::memcpy(images[0].pixels.data(), source.pixels.data(), source.pixels.size());
+        state.ResumeTiming();
+        const StackReport r = stitcher.apply(images, {layer});
+        texels = r.stitches[0].texels_written;
+        benchmark::DoNotOptimize(images[0].pixels.data());
+    }
+    state.counters["texels"] = static_cast<double>(texels);
+}
+BENCHMARK(BM_StitchNormal_2048Detail_4096Target_106kTris)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
 // The one-off per-model cost: flattening the mesh and rasterising the UV coverage of a 4096^2 map.
 void BM_PrepareModel_106kTris_4096Coverage(benchmark::State& state) {
     const Scene scene = bench::cloth(230, 4096);

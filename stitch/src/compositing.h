@@ -10,6 +10,12 @@
 #include "texstitch/tangents.h"
 #include "texstitch/types.h"
 
+#if defined(__GNUC__)
+#define TEXSTITCH_INLINE inline __attribute__((always_inline))
+#else
+#define TEXSTITCH_INLINE inline
+#endif
+
 namespace texstitch::detail {
 
 inline float blend_channel(BlendMode mode, float dst, float src) {
@@ -72,11 +78,6 @@ struct TexelCodec<PixelType::F32> {
 // Composites premultiplied `src` (rgb * a, a) with extra `coverage` into the texel at `texel`
 // (channels consecutive values of the storage type). Returns false, writing nothing, when the
 // effective coverage is zero.
-#if defined(__GNUC__)
-#define TEXSTITCH_INLINE inline __attribute__((always_inline))
-#else
-#define TEXSTITCH_INLINE inline
-#endif
 
 template <PixelType T>
 TEXSTITCH_INLINE bool composite_texel(typename TexelCodec<T>::Stored* texel, int channels,
@@ -153,25 +154,34 @@ inline glm::vec3 detail_normal(const glm::vec4& sample) {
 
 // The detail's normal `d` expressed in the mesh's tangent frame at a surface point (all vectors
 // in box space). The detail's frame is rebuilt on the surface: its Z is the surface normal N, its
-// X the box's X axis projected into the tangent plane (the box's Y when X is edge-on), its Y
-// completes a right-handed frame. The mesh frame is N, the tangent t made perpendicular to N, and
-// B = w * cross(N, T). Returns false where the frame is degenerate.
-inline bool detail_in_tangent_space(const glm::vec3& d, const glm::vec3& n, const glm::vec3& t,
-                                    float w, glm::vec3* out) {
-    glm::vec3 N, T, B;
-    if (!tangent_frame(n, t, w, &N, &T, &B)) return false;
-    glm::vec3 xd = glm::vec3(1.0f, 0.0f, 0.0f) - N * N.x;
-    glm::vec3 yd;
-    const float xl = glm::length(xd);
-    if (xl > 1e-3f) {
-        xd /= xl;
-        yd = glm::cross(N, xd);
-    } else {
-        yd = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - N * N.y);
-        xd = glm::cross(yd, N);
+// X the box's X axis projected into the tangent plane (the box's Y turned a quarter when X is
+// edge-on), its Y completes a right-handed frame. The mesh frame is N, the tangent t made
+// perpendicular to N, and B = w * cross(N, T). Both frames share N, so the detail's X sits at an
+// angle phi from T in the tangent plane, with cos and sin in the ratio T.x : cross(N, T).x (the
+// box X's components along T and along cross(N, T)); no other vector is needed. Returns false
+// where the frame is degenerate.
+TEXSTITCH_INLINE bool detail_in_tangent_space(const glm::vec3& d, const glm::vec3& n,
+                                              const glm::vec3& t, float w, glm::vec3* out) {
+    const float nn = glm::dot(n, n);
+    if (!(nn > 1e-24f)) return false;
+    const glm::vec3 N = n * (1.0f / std::sqrt(nn));
+    const glm::vec3 T = t - N * glm::dot(N, t);  // unnormalised: only ratios are used
+    const glm::vec3 R = glm::cross(N, T);        // right-handed bitangent, |R| = |T|
+    float c = T.x, s = R.x;
+    float len2 = c * c + s * s;
+    if (!(len2 > 1e-12f * glm::dot(T, T))) {
+        // Box X edge-on to the surface: the detail's Y follows the box's Y instead, so X is the
+        // box Y's direction turned a quarter clockwise about N.
+        c = R.y;
+        s = -T.y;
+        len2 = c * c + s * s;
+        if (!(len2 > 1e-12f * glm::dot(T, T))) return false;
     }
-    const glm::vec3 nb = d.x * xd + d.y * yd + d.z * N;
-    *out = glm::vec3(glm::dot(nb, T), glm::dot(nb, B), glm::dot(nb, N));
+    const float inv = 1.0f / std::sqrt(len2);
+    c *= inv;
+    s *= inv;
+    const float hand = w < 0.0f ? -1.0f : 1.0f;
+    *out = glm::vec3(d.x * c - d.y * s, hand * (d.x * s + d.y * c), d.z);
     return true;
 }
 
@@ -190,11 +200,13 @@ TEXSTITCH_INLINE bool composite_normal(typename TexelCodec<T>::Stored* texel,
     old = old * 2.0f - 1.0f;
     const float ol = glm::length(old);
     const glm::vec3 base = ol > 1e-6f ? old / ol : glm::vec3(0.0f, 0.0f, 1.0f);
-    glm::vec3 n = reorient_normal(base, detail);
-    if (coverage < 1.0f) n = base + (n - base) * coverage;
-    const float nl = glm::length(n);
-    if (!(nl > 1e-6f)) return false;
-    n /= nl;
+    glm::vec3 n = reorient_normal(base, detail);  // unit for unit inputs
+    if (coverage < 1.0f) {
+        n = base + (n - base) * coverage;
+        const float nl = glm::length(n);
+        if (!(nl > 1e-6f)) return false;
+        n /= nl;
+    }
     const glm::vec3 delta = glm::abs(n - base);
     if (delta.x < 1e-5f && delta.y < 1e-5f && delta.z < 1e-5f) return false;
     const typename Codec::Stored out[3] = {Codec::store(n.x * 0.5f + 0.5f, false),

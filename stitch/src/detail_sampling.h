@@ -34,7 +34,11 @@ Footprint make_footprint(const glm::vec2& dst_dx, const glm::vec2& dst_dy,
 
 // Bilinear sample of one level at level-pixel coordinates (pixel centres at +0.5), clamped to
 // the edge. Inline: it is the magnification path of every stamped texel.
-inline glm::vec4 bilinear_sample(const DetailPyramid::Level& l, float px, float py) {
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline glm::vec4
+bilinear_sample(const DetailPyramid::Level& l, float px, float py) {
     float fx = px - 0.5f, fy = py - 0.5f;
     const float mx = static_cast<float>(l.width - 1), my = static_cast<float>(l.height - 1);
     fx = fx < 0.0f ? 0.0f : (fx > mx ? mx : fx);
