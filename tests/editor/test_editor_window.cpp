@@ -397,6 +397,65 @@ TEST_F(EditorWindow, preview_texture_in_gl_equals_the_stitch_modules_output) {
     }
 }
 
+// A detail material in the window: a scar's normal map with a roughness map on the WaterBottle,
+// the map's kind guessed from its file name. B cycles the boxes shown; after a handle drag the
+// normal map and the packed ORM texture the window shows (read back from GL) equal a full stitch of
+// the same layers.
+TEST_F(EditorWindow, a_detail_material_previews_every_channel_exactly) {
+    const std::string assets = TEXSTITCH_ASSETS_DIR;
+    ASSERT_EQ(editor_->open(assets + "/WaterBottle/glTF/WaterBottle.gltf"), "");
+    frame();
+    editor::Document& doc = editor_->document();
+    Box b;
+    b.center = {0.0f, 0.0f, 0.06f};
+    b.size = {0.03f, 0.12f, 0.05f};
+    int index = -1;
+    ASSERT_EQ(doc.add_stitch(assets + "/details/scar_normal.png", b, &index), "");
+    io::Project p = doc.project();
+    p.stitches[0].options.target = Channel::Normal;
+    doc.edit(std::move(p), false);
+    MapKind kind = MapKind::Auto;
+    ASSERT_EQ(doc.add_map(index, assets + "/details/scar_height.png", &kind), "");
+    ASSERT_EQ(kind, MapKind::Height);
+    p = doc.project();
+    p.stitches[0].maps[0].kind = MapKind::Roughness;
+    doc.edit(std::move(p), false);
+    editor_->select(index);
+    frame();
+    frame();
+    EXPECT_TRUE(doc.stitch_errors().empty());
+    ASSERT_EQ(doc.report().stitches.size(), 2u);  // one layer per map
+    EXPECT_GT(doc.report().stitches[0].texels_written, 1000u);
+    EXPECT_GT(doc.report().stitches[1].texels_written, 1000u);
+
+    EXPECT_EQ(editor_->boxes_shown(), editor::BoxesShown::All);
+    key('B');
+    EXPECT_EQ(editor_->boxes_shown(), editor::BoxesShown::Selected);
+    key('B');
+    EXPECT_EQ(editor_->boxes_shown(), editor::BoxesShown::None);
+    key('B');
+    EXPECT_EQ(editor_->boxes_shown(), editor::BoxesShown::All);
+
+    drag_move_handle(0, glm::vec2(20.0f, 0.0f));
+    EXPECT_GT(box(index).center.x, 0.001f);
+    std::vector<Image> images = doc.source_images();
+    app::DetailCache fresh;
+    const app::CollectedLayers c = app::collect_layers(doc.project(), doc.scene(), fresh);
+    Stitcher stitcher(doc.scene());
+    const StackReport report = stitcher.apply(images, c.layers);
+    ASSERT_EQ(report.changed_images.size(), 2u);
+    for (int i : report.changed_images) {
+        const Image& expected_image = images[static_cast<std::size_t>(i)];
+        const bool data = editor_->renderer().is_data_image(i);
+        EXPECT_TRUE(data) << "normal and ORM textures are data";
+        const std::vector<std::uint8_t> expected = engine::to_display_rgba8(
+            expected_image, Rect{0, 0, expected_image.width, expected_image.height}, data);
+        const Image gl = engine::read_texture(editor_->renderer().texture_of(i),
+                                              expected_image.width, expected_image.height);
+        EXPECT_TRUE(gl.pixels == expected) << "image " << i << " differs from the stitch output";
+    }
+}
+
 // Large textures: a drag shows the reduced-resolution draft, and the frame the button comes up
 // shows the exact stitch (the issue allows a draft while dragging if the release is exact).
 TEST_F(EditorWindow, a_drag_on_a_large_texture_shows_a_draft_and_the_release_is_exact) {
