@@ -332,10 +332,22 @@ void Editor::commit(io::Project next, unsigned gesture) {
 }
 
 int Editor::detail_texture(const io::ProjectStitch& stitch) {
-    const std::string path = io::resolve_path(document_.project(), stitch.detail);
+    // The front face shows what the artist recognises the detail by: its colour map when it has
+    // one (a scar's normal map is only a blue picture), else its own detail.
+    std::string shown = stitch.detail;
+    const MapKind own = resolve_map_kind(stitch.options.source, stitch.options.target);
+    if (own != MapKind::Color && own != MapKind::Emissive) {
+        for (const io::ProjectMap& m : stitch.maps) {
+            if (m.kind == MapKind::Color) {
+                shown = m.image;
+                break;
+            }
+        }
+    }
+    const std::string path = io::resolve_path(document_.project(), shown);
     auto it = ui_->detail_ids.find(path);
     if (it != ui_->detail_ids.end()) return it->second;
-    const LoadedDetail& d = document_.detail_of(stitch);
+    const LoadedDetail& d = document_.image_of(shown);
     const int id = d.error.empty() ? renderer_->add_detail(d.image) : -1;
     ui_->detail_ids[path] = id;
     return id;
