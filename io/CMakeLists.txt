@@ -6,7 +6,8 @@ add_library(texstitch_io
   src/model.cpp
   src/gltf_loader.cpp
   src/obj_loader.cpp
-  src/project.cpp)
+  src/project.cpp
+  src/gltf_writer.cpp)
 add_library(texstitch::io ALIAS texstitch_io)
 target_include_directories(texstitch_io PUBLIC include PRIVATE src)
 target_link_libraries(texstitch_io

@@ -5,6 +5,7 @@
 
 #include "layers.h"
 #include "texstitch/io/files.h"
+#include "texstitch/io/gltf_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -43,6 +44,28 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
         result->stitch_names.push_back(
             project.stitches[static_cast<std::size_t>(collected.owners[i])].name);
         result->layer_options.push_back(layers[i].options);
+    }
+
+    if (!options.gltf_out.empty()) {
+        const std::string ext = io::lower_extension(model_path);
+        if (ext != ".gltf" && ext != ".glb") {
+            *code = kExitUsage;
+            return options.gltf_out + ": a model copy can only be written for a glTF or GLB model";
+        }
+        const std::string out_ext = io::lower_extension(options.gltf_out);
+        if (out_ext != ".gltf" && out_ext != ".glb") {
+            *code = kExitUsage;
+            return options.gltf_out + ": the model copy must be named .gltf or .glb";
+        }
+        const std::string gltf_dir =
+            canonical_dir(fs::absolute(options.gltf_out).parent_path().string());
+        if (!options.allow_source_dir &&
+            gltf_dir == canonical_dir(fs::path(model_path).parent_path().string())) {
+            *code = kExitUsage;
+            return options.gltf_out +
+                   ": is in the source model's folder; choose another folder (or pass "
+                   "--allow-source-dir)";
+        }
     }
 
     Stitcher stitcher(model.scene);
@@ -102,6 +125,13 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
                                      infos[static_cast<std::size_t>(image)]);
         if (!err.empty()) return err;
         result->outputs.push_back({image, path});
+    }
+    if (!options.gltf_out.empty()) {
+        std::map<int, std::string> stitched;
+        for (const BakeOutput& o : result->outputs) stitched[o.image] = o.path;
+        err = io::write_gltf_copy(model_path, options.gltf_out, stitched);
+        if (!err.empty()) return err;
+        result->gltf_written = options.gltf_out;
     }
     *code = kExitOk;
     return {};

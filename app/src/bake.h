@@ -24,6 +24,9 @@ struct BakeOptions {
     std::string out_dir;
     bool allow_source_dir = false;  // allow writing into a folder that holds source files
     int threads = 0;                // 0: the machine's cores
+    // Also write a copy of the model (.gltf or .glb) that references the stitched textures and
+    // differs from the source in nothing else (io/gltf_writer.h). glTF and GLB models only.
+    std::string gltf_out;
 };
 
 struct BakeOutput {
@@ -39,6 +42,7 @@ struct BakeResult {
     std::vector<std::string> stitch_names;
     std::vector<StitchOptions> layer_options;
     std::vector<BakeOutput> outputs;
+    std::string gltf_written;           // the model copy, when one was asked for
     std::vector<std::string> warnings;  // loader and project warnings
 };
 

@@ -23,7 +23,8 @@ usage:
   texstitch --screenshot OUT.png [--size WxH] [--view YAW,PITCH] [--zoom F] [--select N]
                          [--boxes all|selected|none] [MODEL | PROJECT]
                                           render the editor offscreen (no display needed)
-  texstitch bake PROJECT.json -o OUT_DIR  bake a project's stitches
+  texstitch bake PROJECT.json -o OUT_DIR [--gltf OUT.gltf|OUT.glb]
+                                          bake a project's stitches
   texstitch info MODEL [--json]           bounds, meshes and textures of a model
   texstitch bake --model M --detail D --center x,y,z --size w,h,d -o OUT_DIR
                  [--rotation qx,qy,qz,qw] [--target CHANNEL] [--no-facing] [--no-occlusion]
@@ -35,6 +36,8 @@ usage:
 bake options:
   -o, --out DIR          folder for the stitched textures (created if missing); each changed
                          texture is written under its original file name
+  --gltf OUT.gltf|.glb   also write a copy of the model that references the stitched textures
+                         and differs from the source in nothing else
   --json                 print a machine-readable summary on standard output
   --allow-source-dir     allow OUT_DIR to be a folder that holds source files
   --threads N            worker threads (default: all cores)
@@ -118,6 +121,9 @@ int run_bake_command(const std::vector<std::string>& args) {
             return kExitOk;
         } else if (a == "-o" || a == "--out") {
             if (!value(&out_dir)) return usage_error("-o needs a folder");
+        } else if (a == "--gltf") {
+            if (!value(&options.gltf_out))
+                return usage_error("--gltf needs an OUT.gltf or OUT.glb");
         } else if (a == "--json") {
             as_json = true;
         } else if (a == "--allow-source-dir") {
@@ -308,6 +314,7 @@ int run_bake_command(const std::vector<std::string>& args) {
                 {{"image", result.model.images[static_cast<std::size_t>(o.image)].name},
                  {"path", o.path}});
         }
+        if (!result.gltf_written.empty()) j["gltf"] = result.gltf_written;
         j["warnings"] = result.warnings;
         std::cout << j.dump(2) << "\n";
     }
@@ -326,6 +333,8 @@ int run_bake_command(const std::vector<std::string>& args) {
     if (!as_json) {
         for (const BakeOutput& o : result.outputs)
             std::fprintf(stderr, "wrote %s\n", o.path.c_str());
+        if (!as_json && !result.gltf_written.empty())
+            std::fprintf(stderr, "wrote %s\n", result.gltf_written.c_str());
         if (result.outputs.empty()) std::fprintf(stderr, "no texture changed; nothing written\n");
     }
     return kExitOk;

@@ -588,8 +588,11 @@ TEST_F(EditorWindow, export_writes_what_bake_writes_and_save_round_trips) {
     app::BakeResult baked;
     app::BakeOptions options;
     options.out_dir = tmp.path() + "/bake";
+    options.gltf_out = tmp.path() + "/bake/CesiumMan.gltf";
     ASSERT_EQ(app::bake(reloaded, options, &baked, &code), "");
-    ASSERT_EQ(baked.outputs.size(), written.size());
+    // The textures bake wrote, and the model's copy beside them.
+    ASSERT_EQ(baked.outputs.size() + 1, written.size());
+    EXPECT_EQ(io::file_name(written.back()), "CesiumMan.gltf");
     for (const std::string& w : written) {
         std::vector<std::uint8_t> a, b;
         ASSERT_EQ(io::read_file(w, &a), "");

@@ -288,10 +288,17 @@ std::string Document::export_textures(const std::string& out_dir, bool allow_sou
     app::BakeOptions options;
     options.out_dir = out_dir;
     options.allow_source_dir = allow_source_dir;
+    // A glTF model gets its copy beside the textures, under its own name: the asset, ready to
+    // drop back into the pipeline.
+    const std::string ext = io::lower_extension(model_->path);
+    if (ext == ".gltf" || ext == ".glb")
+        options.gltf_out = (fs::path(out_dir) / io::file_name(model_->path)).string();
     app::BakeResult result;
     const std::string err = app::bake(project(), options, &result, code);
-    if (written)
+    if (written) {
         for (const app::BakeOutput& o : result.outputs) written->push_back(o.path);
+        if (!result.gltf_written.empty()) written->push_back(result.gltf_written);
+    }
     return err;
 }
 

@@ -96,7 +96,8 @@ class Document {
     // Writes the project (atomically). Saving under a new path rewrites its relative paths.
     std::string save(const std::string& path);
     // Bakes the current project into `out_dir` with the same pipeline as `texstitch bake`, so
-    // the files are byte-for-byte what the command line writes for the saved project.
+    // the files are byte-for-byte what the command line writes for the saved project, and for a
+    // glTF or GLB model writes its copy there too (`bake --gltf OUT_DIR/<model file name>`).
     std::string export_textures(const std::string& out_dir, bool allow_source_dir,
                                 app::ExitCode* code, std::vector<std::string>* written);
 

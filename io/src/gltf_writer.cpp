@@ -1,0 +1,263 @@
+#include "texstitch/io/gltf_writer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <vector>
+
+#include "texstitch/io/files.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace texstitch::io {
+
+namespace {
+
+constexpr std::uint32_t kJson = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t kBin = 0x004E4942;   // "BIN\0"
+
+struct GltfFile {
+    json doc;
+    bool glb = false;
+    std::vector<std::uint8_t> bin;  // a GLB's binary chunk
+    bool has_bin = false;
+};
+
+std::uint32_t u32_at(const std::vector<std::uint8_t>& b, std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, b.data() + at, 4);
+    return v;
+}
+
+std::string read_gltf(const std::string& path, GltfFile* out) {
+    const std::string name = file_name(path);
+    std::vector<std::uint8_t> bytes;
+    std::string err = read_file(path, &bytes);
+    if (!err.empty()) return err;
+    std::string text;
+    if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
+        out->glb = true;
+        if (bytes.size() < 20) return name + ": truncated GLB header";
+        const std::uint32_t length = u32_at(bytes, 8);
+        if (length > bytes.size()) return name + ": truncated GLB";
+        std::size_t at = 12;
+        bool first = true;
+        while (at + 8 <= length) {
+            const std::uint32_t chunk = u32_at(bytes, at), type = u32_at(bytes, at + 4);
+            if (chunk > length - at - 8)
+                return name + ": a GLB chunk runs past the end of the file";
+            const auto* data = bytes.data() + at + 8;
+            if (first && type != kJson) return name + ": the first GLB chunk is not JSON";
+            if (type == kJson && first) text.assign(reinterpret_cast<const char*>(data), chunk);
+            if (type == kBin && !out->has_bin) {
+                out->bin.assign(data, data + chunk);
+                out->has_bin = true;
+            }
+            first = false;
+            at += 8 + chunk;
+        }
+    } else {
+        text.assign(bytes.begin(), bytes.end());
+    }
+    try {
+        out->doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        return name + ": not valid glTF JSON (at byte " + std::to_string(e.byte) + ")";
+    }
+    if (!out->doc.is_object()) return name + ": not a glTF JSON object";
+    return {};
+}
+
+std::string percent_decode(const std::string& s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '%' && i + 2 < s.size() &&
+            std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+            out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            out += s[i];
+        }
+    }
+    return out;
+}
+
+// A path as a glTF uri: relative, forward slashes, spaces and the few reserved characters
+// percent-encoded.
+std::string to_uri(const std::string& relative) {
+    std::string out;
+    for (char c : fs::path(relative).generic_string()) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (std::isalnum(u) || std::strchr("-._~/!$&'()*+,;=:@", c)) {
+            out += c;
+        } else {
+            static const char* hex = "0123456789ABCDEF";
+            out += '%';
+            out += hex[u >> 4];
+            out += hex[u & 15];
+        }
+    }
+    return out;
+}
+
+std::vector<std::uint8_t> pack_glb(const json& doc, const std::vector<std::uint8_t>* bin) {
+    std::string text = doc.dump();
+    while (text.size() % 4) text += ' ';
+    std::vector<std::uint8_t> out;
+    const auto put = [&](std::uint32_t v) {
+        const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
+        out.insert(out.end(), p, p + 4);
+    };
+    std::size_t bin_size = bin ? (bin->size() + 3) / 4 * 4 : 0;
+    const std::size_t total = 12 + 8 + text.size() + (bin ? 8 + bin_size : 0);
+    put(0x46546C67);  // "glTF"
+    put(2);
+    put(static_cast<std::uint32_t>(total));
+    put(static_cast<std::uint32_t>(text.size()));
+    put(kJson);
+    out.insert(out.end(), text.begin(), text.end());
+    if (bin) {
+        put(static_cast<std::uint32_t>(bin_size));
+        put(kBin);
+        out.insert(out.end(), bin->begin(), bin->end());
+        out.resize(out.size() + (bin_size - bin->size()), 0);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string write_gltf_copy(const std::string& source, const std::string& out,
+                            const std::map<int, std::string>& stitched) {
+    GltfFile src;
+    std::string err = read_gltf(source, &src);
+    if (!err.empty()) return err;
+    const std::string ext = lower_extension(out);
+    if (ext != ".gltf" && ext != ".glb")
+        return out + ": the model copy must be named .gltf or .glb";
+    if (same_file(source, out)) return out + ": would overwrite the source model";
+    const bool to_glb = ext == ".glb";
+    json doc = src.doc;
+    const fs::path src_dir = fs::absolute(source).parent_path();
+    const fs::path out_dir = fs::absolute(out).parent_path();
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+
+    // Files the copy refers to, from the source's folder into the copy's.
+    std::set<std::string> written;
+    const auto carry = [&](json& entry) -> std::string {
+        if (!entry.contains("uri") || !entry["uri"].is_string()) return {};
+        const std::string uri = entry["uri"].get<std::string>();
+        if (uri.rfind("data:", 0) == 0) return {};
+        const std::string decoded = percent_decode(uri);
+        fs::path rel = fs::path(decoded).lexically_normal();
+        bool inside = rel.is_relative() && !rel.empty() && *rel.begin() != "..";
+        if (!inside) {
+            rel = rel.filename();
+            entry["uri"] = to_uri(rel.string());
+        }
+        const fs::path from = (src_dir / decoded).lexically_normal();
+        const fs::path to = (out_dir / rel).lexically_normal();
+        if (written.count(to.string()) || same_file(from.string(), to.string())) return {};
+        std::vector<std::uint8_t> bytes;
+        std::string e = read_file(from.string(), &bytes);
+        if (!e.empty()) return e;
+        fs::create_directories(to.parent_path(), ec);
+        e = write_file_atomic(to.string(), bytes);
+        if (!e.empty()) return e;
+        written.insert(to.string());
+        return {};
+    };
+
+    // Stitched images: a uri to the new file, or (GLB to GLB) a new view on the binary chunk.
+    std::vector<std::uint8_t> bin = src.bin;
+    json& images = doc["images"];
+    if (!stitched.empty() && !images.is_array())
+        return file_name(source) + ": has no images to replace";
+    const bool append = to_glb && src.glb && src.has_bin;
+    for (const auto& [index, file] : stitched) {
+        if (index < 0 || index >= static_cast<int>(images.size()))
+            return file_name(source) + ": has no image " + std::to_string(index);
+        json& image = images[static_cast<std::size_t>(index)];
+        if (append) {
+            std::vector<std::uint8_t> bytes;
+            err = read_file(file, &bytes);
+            if (!err.empty()) return err;
+            while (bin.size() % 4) bin.push_back(0);
+            if (!doc.contains("bufferViews")) doc["bufferViews"] = json::array();
+            json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes.size()}};
+            bin.insert(bin.end(), bytes.begin(), bytes.end());
+            doc["bufferViews"].push_back(view);
+            image.erase("uri");
+            image["bufferView"] = doc["bufferViews"].size() - 1;
+            if (!image.contains("mimeType")) {
+                const std::string e = lower_extension(file);
+                image["mimeType"] = e == ".png" ? "image/png" : "image/jpeg";
+            }
+        } else {
+            image.erase("bufferView");
+            if (image.contains("uri") && image["uri"].is_string() &&
+                image["uri"].get<std::string>().rfind("data:", 0) == 0)
+                image.erase("uri");
+            const fs::path rel = fs::path(file).lexically_relative(out_dir);
+            const bool near = !rel.empty() && *rel.begin() != "..";
+            image["uri"] = to_uri(near ? rel.string() : fs::absolute(file).string());
+            if (!near) {
+                // Keep the copy self-contained: the texture goes beside it.
+                const fs::path to = out_dir / fs::path(file).filename();
+                std::vector<std::uint8_t> bytes;
+                err = read_file(file, &bytes);
+                if (!err.empty()) return err;
+                err = write_file_atomic(to.string(), bytes);
+                if (!err.empty()) return err;
+                image["uri"] = to_uri(to.filename().string());
+            }
+        }
+    }
+    // Images left alone and buffers with files of their own.
+    for (std::size_t i = 0; images.is_array() && i < images.size(); ++i) {
+        if (stitched.count(static_cast<int>(i))) continue;
+        if (!(err = carry(images[i])).empty()) return err;
+    }
+    json& buffers = doc["buffers"];
+    for (std::size_t b = 0; buffers.is_array() && b < buffers.size(); ++b) {
+        json& buffer = buffers[b];
+        const bool is_bin = src.glb && b == 0 && !buffer.contains("uri");
+        if (is_bin) {
+            if (append) {
+                buffer["byteLength"] = bin.size();
+            } else if (!to_glb) {
+                // A GLB's binary chunk, written out as OUT.bin for a .gltf copy.
+                // The chunk may be padded past the buffer's length; the file is exactly it.
+                const std::string bin_name = fs::path(out).stem().string() + ".bin";
+                std::vector<std::uint8_t> exact = bin;
+                if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
+                    buffer["byteLength"].get<std::uint64_t>() <= exact.size())
+                    exact.resize(buffer["byteLength"].get<std::size_t>());
+                err = write_file_atomic((out_dir / bin_name).string(), exact);
+                if (!err.empty()) return err;
+                buffer["uri"] = to_uri(bin_name);
+            }
+            continue;
+        }
+        if (!(err = carry(buffer)).empty()) return err;
+    }
+    if (doc.contains("images") && doc["images"].is_null()) doc.erase("images");
+    if (doc.contains("buffers") && doc["buffers"].is_null()) doc.erase("buffers");
+
+    std::vector<std::uint8_t> bytes;
+    if (to_glb) {
+        const bool keep_bin = src.glb && src.has_bin;
+        bytes = pack_glb(doc, keep_bin ? &bin : nullptr);
+    } else {
+        const std::string text = doc.dump(2) + "\n";
+        bytes.assign(text.begin(), text.end());
+    }
+    return write_file_atomic(out, bytes);
+}
+
+}  // namespace texstitch::io
