@@ -188,8 +188,8 @@ INSTANTIATE_TEST_SUITE_P(shared_models, RoundTrip,
                                            "DamagedHelmet/glTF/DamagedHelmet.gltf",
                                            "DamagedHelmet/glTF-Binary/DamagedHelmet.glb",
                                            "Duck/Duck.glb", "WaterBottle/glTF/WaterBottle.gltf"),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                             std::string n = info.param;
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                             std::string n = param.param;
                              n = n.substr(n.find_last_of('/') + 1);
                              for (char& c : n)
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
