@@ -8,6 +8,7 @@ PACKAGES=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libopenimageio-dev
   libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libopengl-dev xvfb fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds texstitch with warnings on, and runs every test: the normal
-# build first, then the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# build first, then the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer,
+# then each libFuzzer target for a bounded time (docs/fuzzing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -21,3 +22,28 @@ LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp" \
 # GL driver (Mesa's llvmpipe and LLVM, not instrumented) keeps allocations past exit.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L gl
+
+# The fuzzers (Clang, ASan + UBSan), each for FUZZ_SECONDS from the seed corpus in the repository.
+# New inputs go to a scratch folder, so the repository's corpus is only read; a crash leaves its
+# input in build-fuzz/artifacts/ and fails the run.
+FUZZ_SECONDS=${FUZZ_SECONDS:-30}
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTEXSTITCH_FUZZ=ON -DTEXSTITCH_BUILD_TESTS=OFF -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
+cmake --build build-fuzz -j "$JOBS"
+mkdir -p build-fuzz/artifacts
+for target in gltf project image; do
+  scratch=$(mktemp -d)
+  echo "fuzz_$target: ${FUZZ_SECONDS} s"
+  log=build-fuzz/fuzz_$target.log
+  if ! ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0 \
+       LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp" \
+       build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$FUZZ_SECONDS" -timeout=10 \
+         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ \
+         "$scratch" tests/fuzz/corpus/$target >"$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "fuzz_$target failed; the input is in build-fuzz/artifacts/" >&2
+    exit 1
+  fi
+  grep -E "^stat::number_of_executed_units" "$log"
+  rm -rf "$scratch"
+done

@@ -29,7 +29,10 @@ struct ImageCapture {
 bool capture_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
     auto* capture = static_cast<ImageCapture*>(user);
-    if (bytes && size > 0) capture->bytes[index].assign(bytes, bytes + size);
+    // tinygltf 2.7 hands an image in a buffer view over without checking that the view lies in
+    // its buffer; those bytes are copied after the load, bounds-checked (load_gltf).
+    if (image->bufferView < 0 && bytes && size > 0)
+        capture->bytes[index].assign(bytes, bytes + size);
     image->as_is = true;
     return true;
 }
@@ -104,7 +107,7 @@ double read_component(const std::uint8_t* p, int type, bool normalized) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: {
             float v;
             std::memcpy(&v, p, 4);
-            return v;
+            return static_cast<double>(v);
         }
         case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
             double v;
@@ -370,6 +373,24 @@ std::string load_gltf(const std::string& path, Model* out, const LoadLimits& lim
                 stem + "_" + (img.name.empty() ? "image" + std::to_string(i) : img.name) + ext;
             auto it = capture.bytes.find(static_cast<int>(i));
             if (it != capture.bytes.end()) mi.embedded = std::move(it->second);
+            if (img.bufferView >= 0) {
+                if (img.bufferView >= static_cast<int>(m.bufferViews.size()))
+                    return name + ": image " + std::to_string(i) + " refers to buffer view " +
+                           std::to_string(img.bufferView) + ", which does not exist";
+                const tinygltf::BufferView& view =
+                    m.bufferViews[static_cast<std::size_t>(img.bufferView)];
+                if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size()) ||
+                    view.byteOffset >
+                        m.buffers[static_cast<std::size_t>(view.buffer)].data.size() ||
+                    view.byteLength > m.buffers[static_cast<std::size_t>(view.buffer)].data.size() -
+                                          view.byteOffset)
+                    return name + ": image " + std::to_string(i) + "'s buffer view " +
+                           std::to_string(img.bufferView) + " runs past the end of its buffer";
+                const auto& data = m.buffers[static_cast<std::size_t>(view.buffer)].data;
+                mi.embedded.assign(
+                    data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
+                    data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
+            }
         }
         for (char& c : mi.name) {
             if (c == '/' || c == '\\' || c == ':') c = '_';

@@ -66,6 +66,8 @@ std::string read_gltf(const std::string& path, GltfFile* out) {
         out->doc = json::parse(text);
     } catch (const json::parse_error& e) {
         return name + ": not valid glTF JSON (at byte " + std::to_string(e.byte) + ")";
+    } catch (const json::exception&) {
+        return name + ": not valid glTF JSON (a number out of range)";
     }
     if (!out->doc.is_object()) return name + ": not a glTF JSON object";
     return {};

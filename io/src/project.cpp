@@ -35,15 +35,18 @@ struct Parser {
             if (!v[i].is_number())
                 return fail(field, "must be an array of " + std::to_string(n) + " numbers");
             const double d = v[i].get<double>();
-            if (!std::isfinite(d)) return fail(field, "holds a value that is not a finite number");
+            if (!std::isfinite(d) || std::fabs(d) > 3.4e38)
+                return fail(field, "holds a value that is not a finite number");
             out[i] = static_cast<float>(d);
         }
         return {};
     }
     std::string number(const json& v, const std::string& field, float* out) const {
         if (!v.is_number()) return fail(field, "must be a number");
-        *out = static_cast<float>(v.get<double>());
-        if (!std::isfinite(*out)) return fail(field, "must be a finite number");
+        const double d = v.get<double>();
+        if (!std::isfinite(d) || std::fabs(d) > 3.4e38)
+            return fail(field, "must be a finite number");
+        *out = static_cast<float>(d);
         return {};
     }
     std::string boolean(const json& v, const std::string& field, bool* out) const {
@@ -231,6 +234,8 @@ std::string parse_project(const std::string& text, const std::string& name,
         doc = json::parse(text);
     } catch (const json::parse_error& e) {
         return name + ": not valid JSON (at byte " + std::to_string(e.byte) + ")";
+    } catch (const json::exception&) {
+        return name + ": not valid JSON (a number out of range)";
     }
     Parser p{name, warnings};
     if (!doc.is_object()) return name + ": a project must be a JSON object";

@@ -131,6 +131,8 @@ std::string prepare_detail(const Image& img, const DetailPrepare& how, DetailPyr
                 rgba = glm::vec4(n * 0.5f + 0.5f, rgba.a);
             }
             if (how.mask) rgba.a *= mask_at(*how.mask, x, y, W, H);
+            for (int c = 0; c < 4; ++c)
+                if (std::isnan(rgba[c])) rgba[c] = 0.0f;  // float files may hold NaNs
             rgba = glm::clamp(rgba, 0.0f, 1.0f);
             level[i] = glm::vec4(glm::vec3(rgba) * rgba.a, rgba.a);
         }

@@ -225,6 +225,24 @@ TEST(model, every_malformed_gltf_gets_a_one_line_error_naming_the_file) {
          },
          "texture 7"},
         {"absurd count", [](json& d) { d["accessors"][0]["count"] = 4000000000u; }, "accessor"},
+        {"missing buffer", [](json& d) { d["buffers"][0]["uri"] = "nowhere.bin"; }, "nowhere.bin"},
+        {"meshopt",
+         [](json& d) {
+             d["extensionsRequired"] = {"EXT_meshopt_compression"};
+             d["extensionsUsed"] = {"EXT_meshopt_compression"};
+         },
+         "meshopt"},
+        // Found by fuzz_gltf: tinygltf passes an image's buffer view on unchecked.
+        {"image view past its buffer",
+         [](json& d) {
+             d["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 100000}});
+             d["images"][0] = {{"bufferView", d["bufferViews"].size() - 1},
+                               {"mimeType", "image/png"}};
+         },
+         "runs past the end of its buffer"},
+        {"bad tangent accessor",
+         [](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = 42; },
+         "accessor"},
         {"not json", [](json& d) { d = "nope"; }, "tiny.gltf"},
     };
     for (const Case& c : cases) {
@@ -238,6 +256,15 @@ TEST(model, every_malformed_gltf_gets_a_one_line_error_naming_the_file) {
         EXPECT_NE(e.find(c.needle), std::string::npos) << c.what << ": " << e;
         EXPECT_EQ(e.find('\n'), std::string::npos) << c.what << ": " << e;
     }
+}
+
+TEST(model, textures_over_the_size_limit_are_refused_by_their_header) {
+    io::LoadLimits limits;
+    limits.max_image_dimension = 256;  // the Duck's texture is 512 x 512
+    io::Model m;
+    const std::string e = io::load_model(test::asset("Duck/Duck.glb"), &m, limits);
+    EXPECT_NE(e.find("Duck.glb"), std::string::npos) << e;
+    EXPECT_NE(e.find("pixel size limit"), std::string::npos) << e;
 }
 
 TEST(model, truncated_and_garbage_glb_files_are_refused) {

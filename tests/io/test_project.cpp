@@ -120,6 +120,12 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
          "stitches[0].maps[0].blend is 'burn'"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "mask": ""}]})",
          "stitches[0].mask is empty"},
+        // Found by fuzz_project: numbers beyond double, and beyond float.
+        {R"({"version": 1e99999, "model": "m"})", "not valid JSON"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [1e300,0,0], "size": [1,1,1]}]})",
+         "stitches[0].center holds a value that is not a finite number"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": 1e100}]})",
+         "opacity must be a finite number"},
     };
     for (const auto& c : cases) {
         io::Project p;

@@ -407,6 +407,25 @@ TEST(channels, a_mask_shapes_a_map_that_has_no_alpha) {
     EXPECT_LT(std::fabs(texel_normal16(images[0], 12, 8).x), 1e-3f);
 }
 
+TEST(channels, float_details_with_nans_prepare_as_zeros) {
+    // Found by fuzz_image: a NaN in an EXR reached a float-to-integer conversion.
+    Image img;
+    img.width = img.height = 2;
+    img.channels = 4;
+    img.type = PixelType::F32;
+    img.encoding = Encoding::Linear;
+    img.pixels.resize(2 * 2 * 4 * 4);
+    auto* f = reinterpret_cast<float*>(img.pixels.data());
+    for (int i = 0; i < 16; ++i) f[i] = (i % 3 == 0) ? std::nanf("") : 0.5f;
+    for (DetailValues v : {DetailValues::Colour, DetailValues::Data, DetailValues::Normals}) {
+        DetailPrepare how;
+        how.values = v;
+        DetailPyramid d;
+        ASSERT_EQ(prepare_detail(img, how, &d), "");
+        ASSERT_FALSE(d.levels.empty());
+    }
+}
+
 TEST(channels, a_map_that_does_not_fit_its_channel_is_refused) {
     StitchOptions o;
     o.target = Channel::BaseColor;
