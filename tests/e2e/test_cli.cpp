@@ -2,6 +2,13 @@
 // error, --json on standard output, and nothing written next to the sources or half-written.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -242,6 +249,69 @@ TEST(cli, info_describes_a_model) {
     EXPECT_EQ(j["images"].size(), 4u);
     r = run("info " + q(t.file("none.glb")), t);
     EXPECT_EQ(r.code, 3);
+}
+
+// An interrupted write leaves the previous file intact: bakes into a folder that already holds
+// an older result are killed (SIGKILL, no chance to clean up) at moments spread over the bake,
+// from before the first write to after the last. Afterwards each texture under its final name is
+// either the old one or the complete new one, byte for byte, never a mix or a truncated file.
+TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
+    test::TempDir t;
+    const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
+    const std::string args = "bake --model " + q(bottle) + " --detail " +
+                             q(test::asset("details/tattoo_rose.png")) +
+                             " --center 0,0,0.06 --size 0.08,0.08,0.05 -o ";  // as below
+    // The new result, and how long a bake takes.
+    const auto start = std::chrono::steady_clock::now();
+    Result r = run(args + q(t.file("new")), t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string name = "WaterBottle_baseColor.png";
+    std::vector<std::uint8_t> fresh, old;
+    ASSERT_EQ(io::read_file(t.file("new/" + name), &fresh), "");
+    ASSERT_EQ(io::read_file(test::asset("WaterBottle/glTF/" + name), &old), "");
+    ASSERT_NE(fresh, old);
+    int saw_old = 0, saw_new = 0, mid_write = 0;
+    for (int k = 0; k < 8; ++k) {
+        const std::string dir = t.file("out" + std::to_string(k));
+        std::filesystem::create_directories(dir);
+        t.write("out" + std::to_string(k) + "/" + name, old);
+        const pid_t pid = fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            const std::string out = dir;
+            if (!std::freopen("/dev/null", "w", stderr)) _exit(126);
+            execl(TEXSTITCH_EXE, TEXSTITCH_EXE, "bake", "--model", bottle.c_str(), "--detail",
+                  test::asset("details/tattoo_rose.png").c_str(), "--center", "0,0,0.06", "--size",
+                  "0.08,0.08,0.05", "-o", out.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        // From 10 % to 115 % of a bake's time.
+        const double at = seconds * (0.1 + 1.05 * k / 7.0);
+        std::this_thread::sleep_for(std::chrono::duration<double>(at));
+        kill(pid, SIGKILL);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        std::vector<std::uint8_t> now;
+        ASSERT_EQ(io::read_file(dir + "/" + name, &now), "");
+        const bool is_old = now == old, is_new = now == fresh;
+        EXPECT_TRUE(is_old || is_new) << "killed at " << at << " s: the file is neither";
+        saw_old += is_old;
+        saw_new += is_new;
+        // A kill during the write leaves only a hidden temporary file beside it.
+        for (const auto& e : std::filesystem::directory_iterator(dir)) {
+            const std::string f = e.path().filename().string();
+            if (f != name) {
+                EXPECT_EQ(f.rfind(".WaterBottle_baseColor.tmp-", 0), 0u) << f;
+            }
+            mid_write += f != name;
+        }
+    }
+    // The kills landed both before and after the rename (the spread covers the whole bake).
+    EXPECT_GT(saw_old, 0);
+    EXPECT_GT(saw_new, 0);
+    RecordProperty("killed_mid_write", mid_write);
 }
 
 }  // namespace
