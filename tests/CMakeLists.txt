@@ -41,7 +41,8 @@ target_compile_definitions(test_screenshot PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE
 target_include_directories(test_screenshot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_screenshot PRIVATE texstitch::io GTest::gtest_main texstitch_warnings)
 add_dependencies(test_screenshot texstitch)
-gtest_discover_tests(test_screenshot PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_screenshot PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60
+                     ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")
 
 # Engine tests draw into an OSMesa context; they link Mesa's libOSMesa as their GL provider.
 find_library(OSMESA_LIBRARY OSMesa)
@@ -62,7 +63,8 @@ if(OSMESA_LIBRARY)
   add_executable(test_editor_window editor/test_editor_window.cpp)
   target_compile_definitions(test_editor_window PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
   target_link_libraries(test_editor_window PRIVATE texstitch_offscreen texstitch_editor_ui GTest::gtest_main texstitch_warnings)
-  gtest_discover_tests(test_editor_window PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_editor_window PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60
+                       ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")
 else()
   message(WARNING "libOSMesa not found: the GL tests (label gl) are not built")
 endif()
@@ -70,4 +72,5 @@ endif()
 add_executable(test_editor editor/test_placement.cpp editor/test_document.cpp)
 target_compile_definitions(test_editor PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
 target_link_libraries(test_editor PRIVATE texstitch_editor_core texstitch_test_support GTest::gtest_main texstitch_warnings)
-gtest_discover_tests(test_editor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_editor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60
+                     ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")

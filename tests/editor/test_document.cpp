@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <random>
 
@@ -163,6 +164,69 @@ TEST(document, detail_material_edits_preview_exactly_and_round_trip) {
     }
     EXPECT_EQ(a.mask.empty(), b.mask.empty());
     EXPECT_TRUE(a.options == b.options);
+}
+
+// Crash recovery: unsaved work is autosaved to a recovery file with absolute paths; a document
+// that goes away without a clean close (a crash) leaves it, and opening the same file again finds
+// it, with paths relative to that file's folder; saving removes it.
+TEST(document, autosave_survives_a_crash_and_saving_clears_it) {
+    test::TempDir state;
+    const std::string project_file = kSample + "/tattoo.json";
+    io::Project edited;
+    {
+        editor::Document doc;
+        doc.set_recovery_dir(state.path());
+        std::vector<std::string> warnings;
+        ASSERT_EQ(doc.open(project_file, &warnings), "");
+        EXPECT_EQ(doc.autosave(), "");  // nothing unsaved: no file
+        EXPECT_FALSE(std::filesystem::exists(doc.recovery_file()));
+        io::Project p = doc.project();
+        p.stitches[0].box.center.x += 0.05f;
+        p.stitches[0].name = "moved rose";
+        doc.edit(std::move(p), true);
+        EXPECT_EQ(doc.autosave(), "");
+        EXPECT_TRUE(std::filesystem::exists(doc.recovery_file()));
+        edited = doc.project();
+        // The document goes away without discarding: what a crash leaves behind.
+    }
+    io::Project found;
+    std::string when;
+    ASSERT_TRUE(editor::Document::find_recovery(state.path(), project_file, &found, &when));
+    EXPECT_FALSE(when.empty());
+    EXPECT_EQ(io::project_to_json(found), io::project_to_json(edited));
+    // Another file has no recovery; a corrupt recovery file is ignored, not trusted.
+    EXPECT_FALSE(
+        editor::Document::find_recovery(state.path(), kSample + "/other.json", &found, nullptr));
+
+    editor::Document doc;
+    doc.set_recovery_dir(state.path());
+    std::vector<std::string> warnings;
+    ASSERT_EQ(doc.open(project_file, &warnings), "");
+    ASSERT_TRUE(editor::Document::find_recovery(state.path(), project_file, &found, nullptr));
+    doc.recover(found);
+    EXPECT_TRUE(doc.modified());
+    EXPECT_EQ(io::project_to_json(doc.project()), io::project_to_json(edited));
+    EXPECT_TRUE(doc.undo());  // recovering is one undo step
+    EXPECT_TRUE(doc.redo());
+    // Saving (elsewhere, to leave the sample alone) removes the recovery file of the opened one.
+    const std::string recovery = doc.recovery_file();
+    ASSERT_TRUE(std::filesystem::exists(recovery));
+    test::TempDir out;
+    ASSERT_EQ(doc.save(out.file("tattoo.json")), "");
+    EXPECT_FALSE(std::filesystem::exists(recovery));
+    // A corrupt recovery file is not offered.
+    test::TempDir other;
+    std::filesystem::create_directories(other.path());
+    editor::Document again;
+    again.set_recovery_dir(other.path());
+    ASSERT_EQ(again.open(project_file, &warnings), "");
+    io::Project q = again.project();
+    q.stitches[0].name = "x";
+    again.edit(std::move(q), true);
+    ASSERT_EQ(again.autosave(), "");
+    other.write(std::filesystem::path(again.recovery_file()).filename().string(),
+                std::string("{ not json"));
+    EXPECT_FALSE(editor::Document::find_recovery(other.path(), project_file, &found, nullptr));
 }
 
 }  // namespace

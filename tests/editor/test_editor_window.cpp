@@ -456,6 +456,43 @@ TEST_F(EditorWindow, a_detail_material_previews_every_channel_exactly) {
     }
 }
 
+// After a crash the window offers the autosaved work back when the same file is opened, and
+// taking it restores the project; a clean close leaves nothing to recover.
+TEST_F(EditorWindow, reopening_after_a_crash_offers_the_autosaved_work) {
+    test::TempDir state;
+    const std::string project_file = kSample + "/tattoo.json";
+    io::Project edited;
+    {
+        editor::Document crashed;
+        crashed.set_recovery_dir(state.path());
+        ASSERT_EQ(crashed.open(project_file, nullptr), "");
+        io::Project p = crashed.project();
+        p.stitches[0].box.center.y += 0.03f;
+        crashed.edit(std::move(p), true);
+        ASSERT_EQ(crashed.autosave(), "");
+        edited = crashed.project();
+    }
+    editor_->document().set_recovery_dir(state.path());
+    ASSERT_EQ(editor_->open(project_file), "");
+    frame();
+    EXPECT_TRUE(editor_->recovery_offered());
+    editor_->recover_autosave(true);
+    frame();
+    EXPECT_FALSE(editor_->recovery_offered());
+    EXPECT_EQ(io::project_to_json(editor_->document().project()), io::project_to_json(edited));
+    EXPECT_TRUE(editor_->document().modified());
+    // Frames with unsaved changes autosave after kAutosaveSeconds.
+    const std::string recovery = editor_->document().recovery_file();
+    std::filesystem::remove(recovery);
+    ImGui::GetIO().DeltaTime = editor::Editor::kAutosaveSeconds + 1.0f;
+    frame();
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    EXPECT_TRUE(std::filesystem::exists(recovery));
+    // A clean close removes it.
+    editor_.reset();
+    EXPECT_FALSE(std::filesystem::exists(recovery));
+}
+
 // Large textures: a drag shows the reduced-resolution draft, and the frame the button comes up
 // shows the exact stitch (the issue allows a draft while dragging if the release is exact).
 TEST_F(EditorWindow, a_drag_on_a_large_texture_shows_a_draft_and_the_release_is_exact) {

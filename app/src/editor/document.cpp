@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include "texstitch/io/files.h"
 
@@ -112,6 +116,11 @@ std::string Document::open(const std::string& path, std::vector<std::string>* wa
     history_ = std::make_unique<History<io::Project>>(project);
     project_path_ = project_path;
     saved_json_ = project_path.empty() ? std::string() : io::project_to_json(project);
+    {
+        std::error_code ec;
+        opened_path_ = fs::absolute(path, ec).lexically_normal().string();
+    }
+    autosaved_json_.clear();
     details_.clear();
     report_ = {};
     report_stitches_.clear();
@@ -274,7 +283,9 @@ std::string Document::save(const std::string& path) {
     if (!err.empty()) return err;
     const bool moved = p.directory != project().directory;
     if (moved) history_->amend(p);  // same files, new relative paths: not an undo step
+    discard_recovery();
     project_path_ = absolute;
+    opened_path_ = absolute;
     saved_json_ = io::project_to_json(p);
     return {};
 }
@@ -300,6 +311,117 @@ std::string Document::export_textures(const std::string& out_dir, bool allow_sou
         if (!result.gltf_written.empty()) written->push_back(result.gltf_written);
     }
     return err;
+}
+
+namespace {
+
+// FNV-1a: a stable, short file name for a path.
+std::string path_key(const std::string& path) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : path) h = (h ^ c) * 1099511628211ull;
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+// The project with every path absolute, so the recovery file means the same from any folder.
+io::Project with_absolute_paths(io::Project p) {
+    p.model = io::resolve_path(p, p.model);
+    for (io::ProjectStitch& s : p.stitches) {
+        s.detail = io::resolve_path(p, s.detail);
+        if (!s.mask.empty()) s.mask = io::resolve_path(p, s.mask);
+        for (io::ProjectMap& m : s.maps) m.image = io::resolve_path(p, m.image);
+    }
+    return p;
+}
+
+}  // namespace
+
+std::string Document::default_recovery_dir() {
+    const char* state = std::getenv("XDG_STATE_HOME");
+    if (state && *state) return (fs::path(state) / "texstitch" / "recovery").string();
+    const char* home = std::getenv("HOME");
+    if (home && *home)
+        return (fs::path(home) / ".local" / "state" / "texstitch" / "recovery").string();
+    return (fs::temp_directory_path() / "texstitch-recovery").string();
+}
+
+std::string Document::recovery_file() const {
+    if (!loaded() || opened_path_.empty()) return {};
+    return (fs::path(recovery_dir_) / (path_key(opened_path_) + ".json")).string();
+}
+
+std::string Document::autosave() {
+    if (!loaded()) return {};
+    const std::string now = io::project_to_json(project());
+    if (now == autosaved_json_) return {};
+    if (!modified()) {
+        discard_recovery();
+        autosaved_json_ = now;
+        return {};
+    }
+    nlohmann::json doc;
+    doc["texstitchRecovery"] = 1;
+    doc["for"] = opened_path_;
+    const std::time_t t = std::time(nullptr);
+    char when[32];
+    std::strftime(when, sizeof when, "%Y-%m-%d %H:%M", std::localtime(&t));
+    doc["written"] = when;
+    doc["project"] = nlohmann::json::parse(io::project_to_json(with_absolute_paths(project())));
+    std::error_code ec;
+    fs::create_directories(recovery_dir_, ec);
+    const std::string text = doc.dump(2) + "\n";
+    const std::string err =
+        io::write_file_atomic(recovery_file(), std::vector<std::uint8_t>(text.begin(), text.end()));
+    if (err.empty()) autosaved_json_ = now;
+    return err;
+}
+
+void Document::discard_recovery() {
+    const std::string f = recovery_file();
+    std::error_code ec;
+    if (!f.empty()) fs::remove(f, ec);
+    autosaved_json_.clear();
+}
+
+bool Document::find_recovery(const std::string& dir, const std::string& path, io::Project* out,
+                             std::string* when) {
+    std::error_code ec;
+    const std::string key = fs::absolute(path, ec).lexically_normal().string();
+    const std::string file = (fs::path(dir) / (path_key(key) + ".json")).string();
+    std::vector<std::uint8_t> bytes;
+    if (!fs::exists(file, ec) || !io::read_file(file, &bytes, 64ull << 20).empty()) return false;
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(bytes.begin(), bytes.end());
+    } catch (const nlohmann::json::exception&) {
+        return false;
+    }
+    if (!doc.is_object() || !doc.contains("for") || !doc["for"].is_string() ||
+        doc["for"].get<std::string>() != key || !doc.contains("project"))
+        return false;
+    const std::string folder = fs::path(key).parent_path().string();
+    io::Project p;
+    if (!io::parse_project(doc["project"].dump(), io::file_name(file), folder, &p, nullptr).empty())
+        return false;
+    // Back to paths relative to the folder of the file that was opened.
+    p.model = io::relative_path(folder, p.model);
+    for (io::ProjectStitch& s : p.stitches) {
+        s.detail = io::relative_path(folder, s.detail);
+        if (!s.mask.empty()) s.mask = io::relative_path(folder, s.mask);
+        for (io::ProjectMap& m : s.maps) m.image = io::relative_path(folder, m.image);
+    }
+    *out = std::move(p);
+    if (when) *when = doc.value("written", std::string());
+    return true;
+}
+
+void Document::recover(const io::Project& recovered) {
+    if (!loaded()) return;
+    io::Project p = recovered;
+    p.directory = project().directory;
+    p.model = project().model;  // the model that is open
+    edit(std::move(p), true);
 }
 
 }  // namespace texstitch::editor

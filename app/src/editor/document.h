@@ -101,6 +101,27 @@ class Document {
     std::string export_textures(const std::string& out_dir, bool allow_source_dir,
                                 app::ExitCode* code, std::vector<std::string>* written);
 
+    // Crash recovery. While the project has unsaved changes, the editor calls autosave() now and
+    // then: the project, with absolute paths, goes to a recovery file named after the file that
+    // was opened, in recovery_dir() (default $XDG_STATE_HOME/texstitch/recovery, else
+    // ~/.local/state/texstitch/recovery). Saving, or closing cleanly, deletes it; after a crash
+    // it is still there, and opening the same file again offers it back (find_recovery).
+    static std::string default_recovery_dir();
+    void set_recovery_dir(const std::string& dir) { recovery_dir_ = dir; }
+    const std::string& recovery_dir() const { return recovery_dir_; }
+    std::string recovery_file() const;  // for the open document; "" when none is open
+    // Writes the recovery file if the project changed since the last autosave and differs from
+    // what was saved (deletes it when it no longer differs). Returns "" or the error.
+    std::string autosave();
+    void discard_recovery();
+    // A recovery file in `dir` for the model or project at `path`: its project (paths made
+    // relative to `path`'s folder again, as a project there has them) and when it was written
+    // (local time, "2026-12-13 09:30"). Returns false when there is none, or it cannot be read.
+    static bool find_recovery(const std::string& dir, const std::string& path, io::Project* out,
+                              std::string* when);
+    // Replaces the project with a recovered one, as an undo step; it counts as unsaved.
+    void recover(const io::Project& recovered);
+
     Stitcher& stitcher() { return *stitcher_; }
 
   private:
@@ -119,6 +140,9 @@ class Document {
     app::DetailCache details_;
     std::string project_path_;
     std::string saved_json_;
+    std::string opened_path_;  // the file opened (or last saved as): the recovery file's key
+    std::string recovery_dir_ = default_recovery_dir();
+    std::string autosaved_json_;
     std::uint64_t revision_ = 1, previewed_revision_ = 0;
     StackReport report_;
     std::vector<int> report_stitches_;

@@ -128,6 +128,11 @@ struct Editor::Ui {
     Pending pending = Pending::None;
     std::string pending_path;
     bool ask_unsaved = false;
+    // Crash recovery: seconds since the last autosave, and a recovery file found on open.
+    float since_autosave = 0.0f;
+    bool ask_recover = false;
+    io::Project recovered;
+    std::string recovered_when;
     // Export into the sources' folder needs a yes.
     bool ask_source_dir = false;
     std::string export_folder;
@@ -192,6 +197,8 @@ Editor::Editor() : renderer_(std::make_unique<engine::Renderer>()), ui_(std::mak
 }
 
 Editor::~Editor() {
+    // A clean close: the artist saved or chose not to; nothing is left to recover.
+    if (document_.loaded() && !ui_->ask_recover) document_.discard_recovery();
     ImGui_ImplOpenGL3_Shutdown();
     renderer_.reset();
     ImGui::DestroyContext();
@@ -284,7 +291,36 @@ std::string Editor::open(const std::string& path) {
     document_.update_draft(nullptr);
     info("Opened " + path + " (" + with_commas(document_.stitcher().triangle_count()) +
          " triangles, " + std::to_string(document_.project().stitches.size()) + " stitches)");
+    // A session that did not end cleanly left its unsaved work: offer it back.
+    io::Project recovered;
+    std::string when;
+    if (editor::Document::find_recovery(document_.recovery_dir(), path, &recovered, &when) &&
+        io::project_to_json(recovered) != io::project_to_json(document_.project())) {
+        ui_->recovered = std::move(recovered);
+        ui_->recovered_when = when;
+        ui_->ask_recover = true;
+    }
+    ui_->since_autosave = 0.0f;
     return {};
+}
+
+bool Editor::recovery_offered() const {
+    return ui_->ask_recover;
+}
+
+void Editor::recover_autosave(bool take) {
+    if (!ui_->ask_recover) return;
+    ui_->ask_recover = false;
+    if (take) {
+        document_.recover(ui_->recovered);
+        selected_ = document_.project().stitches.empty()
+                        ? -1
+                        : static_cast<int>(document_.project().stitches.size()) - 1;
+        info("Recovered the work autosaved at " + ui_->recovered_when + " (unsaved)");
+    } else {
+        document_.discard_recovery();
+        info("Discarded the autosaved work");
+    }
 }
 
 void Editor::frame_model() {
@@ -625,6 +661,14 @@ void Editor::frame() {
         active_gesture_ = 0;
     stats_.restitched = false;
     stats_.stitch_ms = stats_.upload_ms = 0.0;
+    // Autosave for crash recovery, between drags (not while one is changing the project).
+    ui_->since_autosave += io.DeltaTime;
+    if (ui_->since_autosave >= kAutosaveSeconds && document_.loaded() && !ui_->ask_recover &&
+        ui_->drag == Ui::Drag::None && !following_) {
+        ui_->since_autosave = 0.0f;
+        const std::string e = document_.autosave();
+        if (!e.empty()) warn("Autosave failed: " + e);
+    }
     if (selected_ >= static_cast<int>(document_.loaded() ? document_.project().stitches.size() : 0))
         selected_ = -1;
 
@@ -1506,6 +1550,34 @@ void Editor::modals() {
                 break;
             }
         }
+    }
+    if (ui_->ask_recover && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
+        ImGui::OpenPopup("Recover unsaved work?");
+    }
+    {
+        const ImGuiViewport* v = ImGui::GetMainViewport();
+        ImGui::SetNextWindowPos(ImVec2(v->Pos.x + v->Size.x * 0.5f, v->Pos.y + v->Size.y * 0.5f),
+                                ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    }
+    if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr,
+                               ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::PushTextWrapPos(520.0f);
+        ImGui::Text("texstitch did not close cleanly while %s had unsaved changes.",
+                    document_.title().c_str());
+        ImGui::Text("The work autosaved at %s (%zu stitches) can be recovered.",
+                    ui_->recovered_when.c_str(), ui_->recovered.stitches.size());
+        ImGui::PopTextWrapPos();
+        ImGui::Spacing();
+        if (ImGui::Button("Recover", ImVec2(120, 0))) {
+            ImGui::CloseCurrentPopup();
+            recover_autosave(true);
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Discard", ImVec2(120, 0))) {
+            ImGui::CloseCurrentPopup();
+            recover_autosave(false);
+        }
+        ImGui::EndPopup();
     }
     if (ui_->ask_unsaved) {
         ImGui::OpenPopup("Unsaved changes");

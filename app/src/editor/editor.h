@@ -75,6 +75,12 @@ class Editor {
     Document& document() { return document_; }
     engine::OrbitCamera& camera() { return camera_; }
     engine::ViewSettings& view_settings() { return view_; }
+    // Crash recovery (Document::autosave): every kAutosaveSeconds of frames with unsaved
+    // changes the project goes to a recovery file; opening a file that has one offers it back
+    // in a modal, which these answer too.
+    static constexpr float kAutosaveSeconds = 20.0f;
+    bool recovery_offered() const;
+    void recover_autosave(bool take);
     void set_boxes_shown(BoxesShown shown);
     BoxesShown boxes_shown() const;
     engine::Renderer& renderer() { return *renderer_; }
