@@ -3,9 +3,13 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 
 #include "texstitch/io/files.h"
 
@@ -23,6 +27,40 @@ std::string oiio_error(const std::string& name, const std::string& what,
     return name + ": " + what + (d.empty() ? "" : " (" + d + ")");
 }
 
+// libpng reports a corrupt file on standard error by itself ("libpng error: ...") before
+// OpenImageIO hands texstitch the same text as an error; the artist and a pipeline script get
+// texstitch's one line, so the library's own print is swallowed while a file is decoded. Standard
+// error is redirected for the process, so decodes (and anything else writing there meanwhile)
+// take turns.
+class QuietStderr {
+  public:
+    QuietStderr() {
+        mutex().lock();
+        std::fflush(stderr);
+        saved_ = ::dup(2);
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+        if (null >= 0) ::close(null);
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            ::dup2(saved_, 2);
+            ::close(saved_);
+        }
+        mutex().unlock();
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+  private:
+    static std::recursive_mutex& mutex() {
+        static std::recursive_mutex m;
+        return m;
+    }
+    int saved_ = -1;
+};
+
 bool is_linear_name(const std::string& cs) {
     return cs == "Linear" || cs == "linear" || cs == "scene_linear" || cs == "lin_srgb" ||
            cs == "lin_rec709" || cs == "ACEScg" || cs == "Raw" || cs == "raw";
@@ -35,7 +73,10 @@ std::string open_input(const std::string& name, OIIO::Filesystem::IOProxy* proxy
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    *in = OIIO::ImageInput::open(name, &config, proxy);
+    {
+        QuietStderr quiet;
+        *in = OIIO::ImageInput::open(name, &config, proxy);
+    }
     if (!*in) return oiio_error(name, "not a readable image", OIIO::geterror());
     return {};
 }
@@ -92,9 +133,12 @@ std::string decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy, Im
                        ? Encoding::Linear
                        : Encoding::SRGB;
     img.pixels.resize(static_cast<std::size_t>(img.width) * img.height * pixel_bytes(img));
-    if (!in->read_image(0, 0, 0, spec.nchannels, type, img.pixels.data())) {
-        return oiio_error(name, "corrupt or truncated image data", in->geterror());
+    bool read = false;
+    {
+        QuietStderr quiet;
+        read = in->read_image(0, 0, 0, spec.nchannels, type, img.pixels.data());
     }
+    if (!read) return oiio_error(name, "corrupt or truncated image data", in->geterror());
     in->close();
     *out = std::move(img);
     return {};

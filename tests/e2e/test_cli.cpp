@@ -251,6 +251,99 @@ TEST(cli, info_describes_a_model) {
     EXPECT_EQ(r.code, 3);
 }
 
+// Every kind of bad input the studio's artists produce, through the executable: a one-line error
+// naming the file, exit code 3, and no output file at all (and with --gltf, no model copy).
+TEST(cli, each_bad_input_names_its_file_exits_3_and_writes_nothing) {
+    test::TempDir t;
+    std::vector<std::uint8_t> duck, png;
+    ASSERT_EQ(io::read_file(test::asset("Duck/Duck.glb"), &duck), "");
+    ASSERT_EQ(io::read_file(test::asset("details/orientation_F.png"), &png), "");
+    std::string box_text;
+    ASSERT_EQ(io::read_file(test::asset("BoxTextured/BoxTextured.gltf"), &png), "");
+    const nlohmann::json box = nlohmann::json::parse(png.begin(), png.end());
+    ASSERT_EQ(io::read_file(test::asset("details/orientation_F.png"), &png), "");
+    std::vector<std::uint8_t> bytes;
+    ASSERT_EQ(io::read_file(test::asset("BoxTextured/BoxTextured0.bin"), &bytes), "");
+    t.write("BoxTextured0.bin", bytes);
+    ASSERT_EQ(io::read_file(test::asset("BoxTextured/CesiumLogoFlat.png"), &bytes), "");
+    t.write("CesiumLogoFlat.png", bytes);
+    const auto gltf_with = [&](const std::string& name, auto change) {
+        nlohmann::json d = box;
+        change(d);
+        t.write(name, d.dump());
+        return t.file(name);
+    };
+    struct Case {
+        std::string what, model, file_named, detail, needle;
+    };
+    std::vector<Case> cases;
+    t.write("truncated.glb", std::vector<std::uint8_t>(duck.begin(), duck.begin() + 5000));
+    cases.push_back({"truncated GLB", t.file("truncated.glb"), "truncated.glb", "", "truncated"});
+    cases.push_back(
+        {"accessor out of bounds",
+         gltf_with("oob.gltf", [](nlohmann::json& d) { d["accessors"][0]["count"] = 99999; }),
+         "oob.gltf", "", "past the end"});
+    cases.push_back(
+        {"missing buffer",
+         gltf_with("nobuf.gltf", [](nlohmann::json& d) { d["buffers"][0]["uri"] = "gone.bin"; }),
+         "nobuf.gltf", "", "gone.bin"});
+    cases.push_back(
+        {"missing image",
+         gltf_with("noimg.gltf", [](nlohmann::json& d) { d["images"][0]["uri"] = "gone.png"; }),
+         "noimg.gltf", "", "gone.png"});
+    cases.push_back(
+        {"node cycle",
+         gltf_with("cycle.gltf", [](nlohmann::json& d) { d["nodes"][0]["children"] = {0}; }),
+         "cycle.gltf", "", "node"});
+    cases.push_back({"Draco",
+                     gltf_with("draco.gltf",
+                               [](nlohmann::json& d) {
+                                   d["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                                   d["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                               }),
+                     "draco.gltf", "", "Draco"});
+    cases.push_back(
+        {"lines, not triangles",
+         gltf_with("lines.gltf",
+                   [](nlohmann::json& d) { d["meshes"][0]["primitives"][0]["mode"] = 1; }),
+         "lines.gltf", "", "points or lines"});
+    cases.push_back({"no UVs",
+                     gltf_with("nouv.gltf",
+                               [](nlohmann::json& d) {
+                                   d["meshes"][0]["primitives"][0]["attributes"].erase(
+                                       "TEXCOORD_0");
+                               }),
+                     "nouv.gltf", "", "TEXCOORD_0"});
+    t.write("corrupt.png", std::vector<std::uint8_t>(png.begin(), png.begin() + 200));
+    cases.push_back({"corrupt detail image", test::asset("Duck/Duck.glb"), "corrupt.png",
+                     t.file("corrupt.png"), "corrupt"});
+    cases.push_back({"corrupt texture",
+                     gltf_with("badtex.gltf",
+                               [&](nlohmann::json& d) { d["images"][0]["uri"] = "corrupt.png"; }),
+                     "corrupt.png", "", "corrupt"});
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        const std::string out = t.file("out-" + std::to_string(&c - cases.data()));
+        const std::string detail =
+            c.detail.empty() ? test::asset("details/orientation_F.png") : c.detail;
+        Result r = run("bake --model " + q(c.model) + " --detail " + q(detail) +
+                           " --center 0,0,0 --size 2,2,2 -o " + q(out) + " --gltf " +
+                           q(out + "/copy.gltf"),
+                       t);
+        EXPECT_EQ(r.code, 3) << r.err;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(c.file_named), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+        std::size_t files = 0;
+        if (std::filesystem::exists(out))
+            for (const auto& e : std::filesystem::recursive_directory_iterator(out)) {
+                (void)e;
+                ++files;
+            }
+        EXPECT_EQ(files, 0u) << "bad input left files in " << out;
+    }
+}
+
 // An interrupted write leaves the previous file intact: bakes into a folder that already holds
 // an older result are killed (SIGKILL, no chance to clean up) at moments spread over the bake,
 // from before the first write to after the last. Afterwards each texture under its final name is
