@@ -79,10 +79,6 @@ std::vector<std::uint8_t> buffer_bytes(const Gltf& g, std::size_t b) {
     return bytes;
 }
 
-struct Case {
-    const char* model;
-};
-
 class RoundTrip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RoundTrip, the_copy_differs_from_its_source_only_in_its_stitched_images) {
@@ -152,8 +148,11 @@ TEST_P(RoundTrip, the_copy_differs_from_its_source_only_in_its_stitched_images) 
         for (std::size_t i = 0; i < a.doc["images"].size(); ++i) {
             const json& x = a.doc["images"][i];
             const json& y = b.doc["images"][i];
-            EXPECT_EQ(x.value("name", ""), y.value("name", ""));
-            EXPECT_EQ(x.value("extras", json()), y.value("extras", json()));
+            for (const char* key : {"name", "extras", "extensions"}) {
+                const json none;
+                EXPECT_EQ(x.contains(key) ? x.at(key) : none, y.contains(key) ? y.at(key) : none)
+                    << "image " << i << " " << key;
+            }
         }
 
         // It loads, with the same geometry, and its stitched images are the baked textures.
@@ -218,6 +217,21 @@ TEST(round_trip, refuses_an_obj_a_bad_name_and_the_source_folder) {
     app::BakeResult again;
     EXPECT_NE(app::bake(project, options, &again, &code).find("source model's folder"),
               std::string::npos);
+    EXPECT_FALSE(fs::exists(options.gltf_out));
+    // An OBJ has no glTF to copy.
+    std::vector<std::uint8_t> png;
+    ASSERT_EQ(io::read_file(test::asset("details/TinyGrid.png"), &png), "");
+    dir.write("grid.png", png);
+    dir.write("quad.mtl", std::string("newmtl skin\nmap_Kd grid.png\n"));
+    dir.write("quad.obj", std::string("mtllib quad.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\n"
+                                      "vt 0 0\nvt 1 0\nvt 0 1\nusemtl skin\nf 1/1 2/2 3/3\n"));
+    project.model = dir.file("quad.obj");
+    project.stitches[0].box.center = {0.0f, 0.0f, 0.0f};
+    options.gltf_out = dir.file("out/quad.gltf");
+    app::BakeResult obj;
+    EXPECT_NE(app::bake(project, options, &obj, &code).find("only be written for a glTF or GLB"),
+              std::string::npos);
+    EXPECT_EQ(code, app::kExitUsage);
     EXPECT_FALSE(fs::exists(options.gltf_out));
 }
 
