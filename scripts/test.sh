@@ -16,7 +16,7 @@ cmake --build build-asan -j "$JOBS"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Everything but the GL tests, with leak detection (full stacks, for tests/lsan.supp to match).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0 \
-LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp" \
+LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE gl
 # The GL tests: memory errors in our engine are still caught; leak checking is off because the
 # GL driver (Mesa's llvmpipe and LLVM, not instrumented) keeps allocations past exit.
@@ -36,7 +36,7 @@ for target in gltf project image; do
   echo "fuzz_$target: ${FUZZ_SECONDS} s"
   log=build-fuzz/fuzz_$target.log
   if ! ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0 \
-       LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp" \
+       LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
        build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$FUZZ_SECONDS" -timeout=10 \
          -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ \
          "$scratch" tests/fuzz/corpus/$target >"$log" 2>&1; then
