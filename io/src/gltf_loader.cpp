@@ -279,21 +279,6 @@ std::string extension_for_mime(const std::string& mime) {
     return ".png";
 }
 
-std::string uri_decode(const std::string& s) {
-    std::string out;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '%' && i + 2 < s.size() &&
-            std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
-            out.push_back(static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16)));
-            i += 2;
-        } else {
-            out.push_back(s[i]);
-        }
-    }
-    return out;
-}
-
 double number_of(const tinygltf::Value& v) {
     return v.IsNumber() ? v.GetNumberAsDouble() : 0.0;
 }

@@ -73,21 +73,6 @@ std::string read_gltf(const std::string& path, GltfFile* out) {
     return {};
 }
 
-std::string percent_decode(const std::string& s) {
-    std::string out;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '%' && i + 2 < s.size() &&
-            std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
-            out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            out += s[i];
-        }
-    }
-    return out;
-}
-
 // A path as a glTF uri: relative, forward slashes, spaces and the few reserved characters
 // percent-encoded.
 std::string to_uri(const std::string& relative) {
@@ -155,7 +140,7 @@ std::string write_gltf_copy(const std::string& source, const std::string& out,
         if (!entry.contains("uri") || !entry["uri"].is_string()) return {};
         const std::string uri = entry["uri"].get<std::string>();
         if (uri.rfind("data:", 0) == 0) return {};
-        const std::string decoded = percent_decode(uri);
+        const std::string decoded = uri_decode(uri);
         fs::path rel = fs::path(decoded).lexically_normal();
         bool inside = rel.is_relative() && !rel.empty() && *rel.begin() != "..";
         if (!inside) {

@@ -189,17 +189,26 @@ std::string Document::add_stitch(const std::string& image_path, const Box& box, 
     return {};
 }
 
-std::string Document::add_map(int index, const std::string& image_path, MapKind* kind) {
+// The image at `image_path` for stitch `index`: its absolute path and decoded pixels, or why not.
+std::string Document::image_for_stitch(int index, const std::string& image_path,
+                                       std::string* absolute, const LoadedDetail** image) {
     if (!loaded() || index < 0 || index >= static_cast<int>(project().stitches.size()))
         return "select a stitch first";
     std::error_code ec;
-    const std::string absolute = fs::absolute(image_path, ec).lexically_normal().string();
-    const LoadedDetail& d = details_.image(absolute);
-    if (!d.error.empty()) return d.error;
+    *absolute = fs::absolute(image_path, ec).lexically_normal().string();
+    *image = &details_.image(*absolute);
+    return (*image)->error;
+}
+
+std::string Document::add_map(int index, const std::string& image_path, MapKind* kind) {
+    std::string absolute;
+    const LoadedDetail* d = nullptr;
+    const std::string err = image_for_stitch(index, image_path, &absolute, &d);
+    if (!err.empty()) return err;
     io::Project next = project();
     io::ProjectMap m;
     m.image = io::relative_path(next.directory, absolute);
-    m.kind = app::guess_map_kind(absolute, d.image);
+    m.kind = app::guess_map_kind(absolute, d->image);
     if (kind) *kind = m.kind;
     next.stitches[static_cast<std::size_t>(index)].maps.push_back(m);
     edit(std::move(next), true);
@@ -207,12 +216,10 @@ std::string Document::add_map(int index, const std::string& image_path, MapKind*
 }
 
 std::string Document::set_mask(int index, const std::string& image_path) {
-    if (!loaded() || index < 0 || index >= static_cast<int>(project().stitches.size()))
-        return "select a stitch first";
-    std::error_code ec;
-    const std::string absolute = fs::absolute(image_path, ec).lexically_normal().string();
-    const LoadedDetail& d = details_.image(absolute);
-    if (!d.error.empty()) return d.error;
+    std::string absolute;
+    const LoadedDetail* d = nullptr;
+    const std::string err = image_for_stitch(index, image_path, &absolute, &d);
+    if (!err.empty()) return err;
     io::Project next = project();
     next.stitches[static_cast<std::size_t>(index)].mask =
         io::relative_path(next.directory, absolute);

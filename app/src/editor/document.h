@@ -136,6 +136,8 @@ class Document {
     std::uint64_t drafted_revision_ = 0;
     // The visible, appliable stitches as layers (errors recorded per stitch), for either preview.
     app::CollectedLayers collect_layers();
+    std::string image_for_stitch(int index, const std::string& image_path, std::string* absolute,
+                                 const LoadedDetail** image);
     double last_draft_ms_ = 0.0;
     app::DetailCache details_;
     std::string project_path_;

@@ -20,6 +20,9 @@ std::string temp_path_beside(const std::string& path);
 // Same file (after resolving links), for refusing to write over inputs.
 bool same_file(const std::string& a, const std::string& b);
 
+// A glTF uri's percent-escapes decoded ("my%20file.png" -> "my file.png"); others kept.
+std::string uri_decode(const std::string& uri);
+
 std::string file_name(const std::string& path);        // "dir/a.png" -> "a.png"
 std::string lower_extension(const std::string& path);  // ".png"
 
