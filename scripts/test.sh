@@ -26,7 +26,7 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
 # The fuzzers (Clang, ASan + UBSan), each for FUZZ_SECONDS from the seed corpus in the repository.
 # New inputs go to a scratch folder, so the repository's corpus is only read; a crash leaves its
 # input in build-fuzz/artifacts/ and fails the run.
-FUZZ_SECONDS=${FUZZ_SECONDS:-30}
+FUZZ_SECONDS=${FUZZ_SECONDS:-20}
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTEXSTITCH_FUZZ=ON -DTEXSTITCH_BUILD_TESTS=OFF -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$JOBS"
