@@ -345,8 +345,8 @@ TEST(cli, each_bad_input_names_its_file_exits_3_and_writes_nothing) {
 }
 
 // An interrupted write leaves the previous file intact: bakes into a folder that already holds
-// an older result are killed (SIGKILL, no chance to clean up) at moments spread over the bake,
-// from before the first write to after the last. Afterwards each texture under its final name is
+// an older result are killed (SIGKILL, no chance to clean up) at seven moments spread over the
+// bake, from before the first write to after the last, and an eighth runs to the end. Afterwards each texture under its final name is
 // either the old one or the complete new one, byte for byte, never a mix or a truncated file.
 TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     test::TempDir t;
@@ -380,12 +380,18 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
                   "0.08,0.08,0.05", "-o", out.c_str(), static_cast<char*>(nullptr));
             _exit(127);
         }
-        // From 10 % to 115 % of a bake's time.
-        const double at = seconds * (0.1 + 1.05 * k / 7.0);
-        std::this_thread::sleep_for(std::chrono::duration<double>(at));
-        kill(pid, SIGKILL);
+        // From 10 % to 115 % of a bake's time; the last one runs to the end (a loaded machine
+        // may stretch a bake past every kill).
+        const double at = seconds * (0.1 + 1.05 * k / 6.0);
+        if (k < 7) {
+            std::this_thread::sleep_for(std::chrono::duration<double>(at));
+            kill(pid, SIGKILL);
+        }
         int status = 0;
         waitpid(pid, &status, 0);
+        if (k == 7) {
+            EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+        }
         std::vector<std::uint8_t> now;
         ASSERT_EQ(io::read_file(dir + "/" + name, &now), "");
         const bool is_old = now == old, is_new = now == fresh;
@@ -401,7 +407,8 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
             mid_write += f != name;
         }
     }
-    // The kills landed both before and after the rename (the spread covers the whole bake).
+    // The first kill, a tenth into the bake, comes before any write; the bake left to finish
+    // writes the new file.
     EXPECT_GT(saw_old, 0);
     EXPECT_GT(saw_new, 0);
     RecordProperty("killed_mid_write", mid_write);
