@@ -2,10 +2,10 @@
 // Lines and flat shapes drawn over the model: the grid, the wireframe, highlighted faces, the
 // texture cube, and the texture view's quad and UV wireframe.
 layout(location = 0) in vec3 a_position;
-// uv and colour sit at 4 and 5 so that this program can also draw the meshes' vertex arrays
-// (whose locations 1-3 hold other attributes) with a constant colour.
-layout(location = 4) in vec2 a_uv;
-layout(location = 5) in vec4 a_colour;
+// uv and colour sit at 14 and 15, past every attribute of the meshes' vertex arrays (0-7), so
+// that this program can also draw those arrays with a constant colour.
+layout(location = 14) in vec2 a_uv;
+layout(location = 15) in vec4 a_colour;
 
 uniform mat4 u_matrix;
 

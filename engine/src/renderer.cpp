@@ -150,14 +150,14 @@ GLuint link_program(const char* vertex, const char* fragment, std::string* error
 }
 
 // Overlay vertices: position, uv, sRGB colour with alpha. The overlay program reads the uv and
-// colour from locations 4 and 5 so that it can also draw the meshes' own vertex arrays (whose
-// locations 1-3 hold other attributes) with a constant colour.
+// colour from locations 14 and 15 so that it can also draw the meshes' own vertex arrays (whose
+// locations 1-7 hold other attributes) with a constant colour.
 struct OverlayVertex {
     glm::vec3 position;
     glm::vec2 uv;
     glm::vec4 colour;
 };
-constexpr GLuint kOverlayUv = 4, kOverlayColour = 5;
+constexpr GLuint kOverlayUv = 14, kOverlayColour = 15;  // past the meshes' 0-7 (overlay.vert)
 
 GLuint upload_texture(const Image& img, bool as_data) {
     GLuint tex = 0;

@@ -213,6 +213,43 @@ TEST(engine_camera, orbit_pan_zoom_and_frame) {
     EXPECT_NEAR(c.target.y, before.y, 1e-5f) << "a horizontal pan at this pitch stays level";
 }
 
+// The wireframe draws the meshes' own vertex arrays with the overlay program and a constant dark
+// grey: the overlay's inputs must not alias any mesh attribute (tangents, the metallic-roughness
+// uv, ...), or the lines take those values as their colour.
+TEST(engine_viewport, wireframe_stays_grey_over_every_material_channel) {
+    test::OffscreenContext ctx(kWidth, kHeight);
+    REQUIRE_GL(ctx);
+    Primitive quad = test::unit_quad();
+    quad.normals.assign(quad.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+    Scene scene = test::scene_of({quad}, 4, 4);
+    for (Channel c : {Channel::Normal, Channel::MetallicRoughness, Channel::Occlusion})
+        scene.materials[0].channels[static_cast<int>(c)].image = 0;
+    std::vector<Image> images = {test::solid_image(4, 4, 255, 255, 255)};
+    engine::Renderer renderer;
+    ASSERT_EQ(renderer.init(), "");
+    renderer.set_scene(scene, images);
+    engine::OrbitCamera camera;
+    camera.aspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
+    camera.frame(glm::vec3(-0.5f, -0.5f, 0.0f), glm::vec3(0.5f, 0.5f, 0.0f));
+    engine::ViewSettings view;
+    view.lit = false;
+    view.wireframe = true;
+    renderer.draw(camera, kWidth, kHeight, view);
+    const Image shot = engine::read_framebuffer(kWidth, kHeight);
+    // The quad's diagonal edge crosses the centre: grey lines over white, so R = G = B there.
+    std::size_t line = 0;
+    for (int d = -20; d <= 20; ++d) {
+        const std::size_t i =
+            (static_cast<std::size_t>(kHeight / 2 + d) * kWidth + kWidth / 2 + d) * 4;
+        const std::uint8_t* p = shot.pixels.data() + i;
+        if (p[0] > 250) continue;  // off the line
+        ++line;
+        EXPECT_LE(std::abs(p[0] - p[1]), 2) << d;
+        EXPECT_LE(std::abs(p[1] - p[2]), 2) << d;
+    }
+    EXPECT_GT(line, 0u);
+}
+
 // A lit, normal-mapped stitch on a real model: WaterBottle with a scar material (its normal map,
 // and a roughness map, both shaped by the scar's height as mask). The relief must show: the
 // render differs from the unstitched bottle inside the box and nowhere else, and it matches its
