@@ -29,11 +29,11 @@ struct Workload4096 {
     }
 };
 
-void BM_Stitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
-    const Workload4096 w;
-    const Image& source = w.source;
-    const StitchLayer& layer = w.layer;
-    Stitcher stitcher(w.scene);
+// Times Stitcher::apply of `layer` onto a fresh copy of `source` (the copy is not timed), with
+// range(0) threads, after one warm-up apply that builds the per-texture structures.
+void time_apply(benchmark::State& state, const Scene& scene, const Image& source,
+                const StitchLayer& layer) {
+    Stitcher stitcher(scene);
     stitcher.set_threads(static_cast<int>(state.range(0)));
     std::vector<Image> images{source};
     stitcher.apply(images, {layer});  // warm: per-texture structures built
@@ -47,6 +47,11 @@ void BM_Stitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
         benchmark::DoNotOptimize(images[0].pixels.data());
     }
     state.counters["texels"] = static_cast<double>(texels);
+}
+
+void BM_Stitch_2048Detail_4096Target_106kTris(benchmark::State& state) {
+    const Workload4096 w;
+    time_apply(state, w.scene, w.source, w.layer);
 }
 BENCHMARK(BM_Stitch_2048Detail_4096Target_106kTris)
     ->Arg(1)
@@ -77,7 +82,8 @@ void BM_StitchNormal_2048Detail_4096Target_106kTris(benchmark::State& state) {
     DetailPyramid pyramid;
     prepare_detail(detail, detail_prepare_for(layer.options), &pyramid);
     layer.detail = &pyramid;
-    Image source = bench::random_rgba(4096, 4096, 5);
+    Image source;  // a flat RGB8 normal map
+    source.width = source.height = 4096;
     source.channels = 3;
     source.encoding = Encoding::Linear;
     source.pixels.assign(4096ull * 4096 * 3, 0);
@@ -86,20 +92,7 @@ void BM_StitchNormal_2048Detail_4096Target_106kTris(benchmark::State& state) {
         source.pixels[i + 1] = 128;
         source.pixels[i + 2] = 255;
     }
-    Stitcher stitcher(scene);
-    stitcher.set_threads(static_cast<int>(state.range(0)));
-    std::vector<Image> images{source};
-    stitcher.apply(images, {layer});
-    std::size_t texels = 0;
-    for (auto _ : state) {
-        state.PauseTiming();
-        std::memcpy(images[0].pixels.data(), source.pixels.data(), source.pixels.size());
-        state.ResumeTiming();
-        const StackReport r = stitcher.apply(images, {layer});
-        texels = r.stitches[0].texels_written;
-        benchmark::DoNotOptimize(images[0].pixels.data());
-    }
-    state.counters["texels"] = static_cast<double>(texels);
+    time_apply(state, scene, source, layer);
 }
 BENCHMARK(BM_StitchNormal_2048Detail_4096Target_106kTris)
     ->Arg(2)
