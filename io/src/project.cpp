@@ -333,6 +333,15 @@ std::string save_project(const std::string& path, const Project& project) {
     return write_file_atomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
+void for_each_path(Project& project, const std::function<void(std::string&)>& f) {
+    f(project.model);
+    for (ProjectStitch& s : project.stitches) {
+        f(s.detail);
+        if (!s.mask.empty()) f(s.mask);
+        for (ProjectMap& m : s.maps) f(m.image);
+    }
+}
+
 std::string resolve_path(const Project& project, const std::string& relative) {
     const fs::path p(relative);
     if (p.is_absolute()) return p.lexically_normal().string();

@@ -277,13 +277,9 @@ std::string Document::save(const std::string& path) {
     const std::string dir = fs::path(absolute).parent_path().string();
     if (dir != p.directory) {
         // Keep every path pointing at the same file from the new folder.
-        p.model = io::relative_path(dir, io::resolve_path(p, p.model));
-        for (io::ProjectStitch& s : p.stitches) {
-            s.detail = io::relative_path(dir, io::resolve_path(p, s.detail));
-            if (!s.mask.empty()) s.mask = io::relative_path(dir, io::resolve_path(p, s.mask));
-            for (io::ProjectMap& m : s.maps)
-                m.image = io::relative_path(dir, io::resolve_path(p, m.image));
-        }
+        io::for_each_path(p, [&](std::string& file) {
+            file = io::relative_path(dir, io::resolve_path(p, file));
+        });
         p.directory = dir;
     }
     const std::string err = io::save_project(absolute, p);
@@ -333,12 +329,7 @@ std::string path_key(const std::string& path) {
 
 // The project with every path absolute, so the recovery file means the same from any folder.
 io::Project with_absolute_paths(io::Project p) {
-    p.model = io::resolve_path(p, p.model);
-    for (io::ProjectStitch& s : p.stitches) {
-        s.detail = io::resolve_path(p, s.detail);
-        if (!s.mask.empty()) s.mask = io::resolve_path(p, s.mask);
-        for (io::ProjectMap& m : s.maps) m.image = io::resolve_path(p, m.image);
-    }
+    io::for_each_path(p, [&](std::string& file) { file = io::resolve_path(p, file); });
     return p;
 }
 
@@ -412,12 +403,7 @@ bool Document::find_recovery(const std::string& dir, const std::string& path, io
     if (!io::parse_project(doc["project"].dump(), io::file_name(file), folder, &p, nullptr).empty())
         return false;
     // Back to paths relative to the folder of the file that was opened.
-    p.model = io::relative_path(folder, p.model);
-    for (io::ProjectStitch& s : p.stitches) {
-        s.detail = io::relative_path(folder, s.detail);
-        if (!s.mask.empty()) s.mask = io::relative_path(folder, s.mask);
-        for (io::ProjectMap& m : s.maps) m.image = io::relative_path(folder, m.image);
-    }
+    io::for_each_path(p, [&](std::string& f) { f = io::relative_path(folder, f); });
     *out = std::move(p);
     if (when) *when = doc.value("written", std::string());
     return true;

@@ -2,6 +2,7 @@
 // optional fields texstitch adds, each with a default that keeps older files meaning the same.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ std::string load_project(const std::string& path, Project* out, std::vector<std:
 
 std::string project_to_json(const Project& project);  // pretty-printed, every field written
 std::string save_project(const std::string& path, const Project& project);  // atomic
+
+// Calls `f` on every file path the project holds: the model, each stitch's detail, its mask
+// (when it has one) and each of its maps' images, so one rule can rewrite them all.
+void for_each_path(Project& project, const std::function<void(std::string&)>& f);
 
 // Absolute path of a path written in the project.
 std::string resolve_path(const Project& project, const std::string& relative);
