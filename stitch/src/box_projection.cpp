@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 BoxFrame make_box_frame(const Box& box) {
     BoxFrame f;
@@ -25,4 +25,4 @@ void BoxFrame::world_bounds(glm::vec3* lo, glm::vec3* hi) const {
     *hi = center + extent;
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

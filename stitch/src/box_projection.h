@@ -3,7 +3,7 @@
 
 #include "texstitch/types.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 struct BoxFrame {
     glm::mat3 box_from_world_rotation{1.0f};
@@ -31,4 +31,4 @@ struct BoxFrame {
 
 BoxFrame make_box_frame(const Box& box);
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

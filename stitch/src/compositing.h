@@ -16,7 +16,7 @@
 #define TEXSTITCH_INLINE inline
 #endif
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 inline float blend_channel(BlendMode mode, float dst, float src) {
     switch (mode) {
@@ -219,4 +219,4 @@ TEXSTITCH_INLINE bool composite_normal(typename TexelCodec<T>::Stored* texel,
     return true;
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -33,7 +33,7 @@ namespace {
 // Raw values of pixel i as RGBA floats (grey expanded, alpha 1 when absent).
 glm::vec4 read_rgba(const Image& img, std::size_t i, bool decode) {
     float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    detail::read_pixel(img, i, decode, v);
+    internal::read_pixel(img, i, decode, v);
     switch (img.channels) {
         case 1:
             return {v[0], v[0], v[0], 1.0f};
@@ -71,7 +71,7 @@ float mask_at(const Image& mask, int x, int y, int w, int h) {
     const int c = (mask.channels == 2 || mask.channels == 4) ? mask.channels - 1 : 0;
     const auto value = [&](int px, int py) {
         float v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        detail::read_pixel(mask, static_cast<std::size_t>(py) * mask.width + px, false, v);
+        internal::read_pixel(mask, static_cast<std::size_t>(py) * mask.width + px, false, v);
         return v[c];
     };
     const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
@@ -167,7 +167,7 @@ std::string prepare_detail(const Image& img, const DetailPrepare& how, DetailPyr
     return {};
 }
 
-namespace detail {
+namespace internal {
 
 Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, const DetailPyramid& pyramid) {
     const int levels = static_cast<int>(pyramid.levels.size());
@@ -211,5 +211,5 @@ Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, const DetailP
     return fp;
 }
 
-}  // namespace detail
+}  // namespace internal
 }  // namespace texstitch

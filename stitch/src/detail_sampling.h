@@ -13,7 +13,7 @@
 
 #include "texstitch/stitch.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 struct Footprint {
     // Detail-pixel offsets between taps (level-0 pixels), number of taps, and the mip level.
@@ -73,4 +73,4 @@ inline glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, floa
     return fp.taps == 1 ? sum : sum / static_cast<float>(fp.taps);
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

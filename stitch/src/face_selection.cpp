@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 namespace {
 
@@ -71,4 +71,4 @@ std::vector<SelectedFace> select_faces(const Geometry& g, const BoxFrame& frame,
     return out;
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

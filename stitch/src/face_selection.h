@@ -6,7 +6,7 @@
 #include "box_projection.h"
 #include "geometry.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 // Exact overlap of a triangle with the axis-aligned box [-half, half] (separating axis theorem
 // over the 13 candidate axes). Touching counts as overlapping.
@@ -23,4 +23,4 @@ struct SelectedFace {
 // that channel; with channel < 0, every triangle (the occluders).
 std::vector<SelectedFace> select_faces(const Geometry& g, const BoxFrame& frame, int channel);
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

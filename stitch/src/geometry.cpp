@@ -5,7 +5,7 @@
 
 #include "texstitch/tangents.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 Geometry flatten_scene(const Scene& scene) {
     Geometry g;
@@ -102,4 +102,4 @@ Geometry flatten_scene(const Scene& scene) {
     return g;
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -7,7 +7,7 @@
 
 #include "texstitch/stitch.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 struct Geometry {
     std::size_t triangle_count = 0;
@@ -29,4 +29,4 @@ struct Geometry {
 
 Geometry flatten_scene(const Scene& scene);
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -13,8 +13,8 @@ bool same_layer(const StitchLayer& a, const StitchLayer& b) {
     return a.detail == b.detail && a.box == b.box && a.options == b.options;
 }
 
-bool overlaps(const std::vector<std::pair<int, Rect>>& a,
-              const std::vector<std::pair<int, Rect>>& b) {
+bool overlaps(const std::vector<ImageRect>& a,
+              const std::vector<ImageRect>& b) {
     for (const auto& [ia, ra] : a) {
         for (const auto& [ib, rb] : b) {
             if (ia == ib && !rect_intersection(ra, rb).empty()) return true;
@@ -42,13 +42,13 @@ void LivePreview::reset() {
 }
 
 const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
-                                       std::vector<std::pair<int, Rect>>* dirty_out) {
+                                       std::vector<ImageRect>* dirty_out) {
     Stitcher::Impl& impl = stitcher_.impl();
     if (images_.size() < impl.geo.image_sizes.size()) images_.resize(impl.geo.image_sizes.size());
     // Which texels must be redone: the old footprint of every layer that changed, moved in the
     // stack or went away, and the planned footprint of its new state.
-    std::vector<std::pair<int, Rect>> dirty;
-    std::vector<std::vector<std::pair<int, Rect>>> planned(layers.size());
+    std::vector<ImageRect> dirty;
+    std::vector<std::vector<ImageRect>> planned(layers.size());
     std::vector<bool> changed(layers.size(), false);
     for (std::size_t i = 0; i < std::max(layers.size(), previous_.size()); ++i) {
         const bool had = i < previous_.size(), has = i < layers.size();
@@ -114,7 +114,7 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         reach =
             l.options.padding < 0 ? -1 : (reach < 0 ? reach : std::max(reach, l.options.padding));
     }
-    std::vector<std::pair<int, Rect>> padded;
+    std::vector<ImageRect> padded;
     for (const auto& [image, r] : dirty) {
         const ImageSize size = impl.geo.image_sizes[static_cast<std::size_t>(image)];
         merge_image_rect(padded, image, grow_by_padding(r, reach, size));

@@ -12,10 +12,10 @@ namespace texstitch {
 
 std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Image& detail,
                          const Box& box, Channel channel) {
-    const detail::Geometry g = detail::flatten_scene(scene);
-    const detail::BoxFrame frame = detail::make_box_frame(box);
+    const internal::Geometry g = internal::flatten_scene(scene);
+    const internal::BoxFrame frame = internal::make_box_frame(box);
     const int c = static_cast<int>(channel);
-    std::vector<detail::SelectedFace> faces = detail::select_faces(g, frame, c);
+    std::vector<internal::SelectedFace> faces = internal::select_faces(g, frame, c);
     std::size_t written = 0;
     const std::size_t px = pixel_bytes(target);
     const std::size_t dpx = pixel_bytes(detail);
@@ -23,7 +23,7 @@ std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Ima
         for (int i = 0; i < target.width; ++i) {
             const glm::vec2 p((static_cast<float>(i) + 0.5f) / static_cast<float>(target.width),
                               (static_cast<float>(j) + 0.5f) / static_cast<float>(target.height));
-            for (const detail::SelectedFace& f : faces) {
+            for (const internal::SelectedFace& f : faces) {
                 if (g.channels[c].image[f.triangle] != image) continue;
                 const glm::vec2* uv = &g.channels[c].uv[static_cast<std::size_t>(f.triangle) * 3];
                 const float area = (uv[1].x - uv[0].x) * (uv[2].y - uv[0].y) -

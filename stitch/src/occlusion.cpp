@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 void DepthMap::build(const BoxFrame& frame, const std::vector<SelectedFace>& occluders,
                      int resolution, int threads) {
@@ -113,4 +113,4 @@ float DepthMap::bias(const glm::vec3& n) const {
     return cell_ * (1.0f + slope) + depth_range_ * 1e-4f;
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -11,7 +11,7 @@
 #include "box_projection.h"
 #include "face_selection.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 class DepthMap {
   public:
@@ -57,4 +57,4 @@ class DepthMap {
     std::vector<float> lenient_;
 };
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 template <class F>
 void parallel_for(int threads, std::size_t n, std::size_t min_chunk, F&& fn) {
@@ -27,4 +27,4 @@ void parallel_for(int threads, std::size_t n, std::size_t min_chunk, F&& fn) {
     for (std::thread& t : pool) t.join();
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -2,7 +2,7 @@
 
 #include <cassert>
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 Srgb8::Srgb8() {
     for (int i = 0; i < 256; ++i) decode[i] = srgb_to_linear(static_cast<float>(i) / 255.0f);
@@ -27,4 +27,4 @@ Srgb8::Srgb8() {
 
 const Srgb8 kSrgb8;
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -7,7 +7,7 @@
 
 #include "texstitch/types.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 // sRGB transfer functions (IEC 61966-2-1).
 inline float srgb_to_linear(float c) {
@@ -76,4 +76,4 @@ inline void read_pixel(const Image& img, std::size_t index, bool decode_srgb, fl
     }
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

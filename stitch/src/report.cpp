@@ -6,7 +6,7 @@
 
 #include "uv_raster.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 namespace {
 std::string format_point(const glm::vec3& p) {
@@ -116,4 +116,4 @@ void report_texel_density(const std::vector<FaceResult>& faces, const std::strin
     out->push_back(std::move(w));
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -6,7 +6,7 @@
 
 #include "geometry.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 struct FaceResult {
     std::uint32_t triangle;
@@ -27,4 +27,4 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
 void report_texel_density(const std::vector<FaceResult>& faces, const std::string& label, int image,
                           std::vector<Warning>* out);
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -4,7 +4,7 @@
 
 #include "texstitch/types.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
                       const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius,
@@ -97,4 +97,4 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     return written;
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -12,7 +12,7 @@
 
 #include "texstitch/stitch.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 // Radius codes stored in the changed mask: 0 = unchanged, 1..254 = padding radius + 1 (radius
 // 0..253), 255 = fill.
@@ -28,4 +28,4 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
                       const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius,
                       std::vector<std::uint8_t>* state);
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -24,14 +24,14 @@
 
 namespace texstitch {
 
-using detail::BoxFrame;
-using detail::FaceSetup;
-using detail::SelectedFace;
-using detail::stored_bounds;
-using detail::uv_triangle;
-using detail::UvTriangle;
-using detail::wrap_s_of;
-using detail::wrap_t_of;
+using internal::BoxFrame;
+using internal::FaceSetup;
+using internal::SelectedFace;
+using internal::stored_bounds;
+using internal::uv_triangle;
+using internal::UvTriangle;
+using internal::wrap_s_of;
+using internal::wrap_t_of;
 
 namespace {
 
@@ -75,14 +75,14 @@ Stitcher::Impl::ImageState& Stitcher::Impl::state(int image) {
     s.scratch.assign(count, 0);
     const Rect all{0, 0, size.width, size.height};
     for (int c = 0; c < kChannelCount; ++c) {
-        const detail::Geometry::ChannelUv& ch = geo.channels[c];
+        const internal::Geometry::ChannelUv& ch = geo.channels[c];
         if (ch.image.empty()) continue;
         for (std::size_t t = 0; t < geo.triangle_count; ++t) {
             if (ch.image[t] != image) continue;
             const UvTriangle uv =
                 uv_triangle(geo, c, static_cast<std::uint32_t>(t), size.width, size.height);
             std::uint8_t* cov = s.coverage.data();
-            detail::rasterize_uv(
+            internal::rasterize_uv(
                 uv, size.width, size.height, wrap_s_of(ch.wrap[t]), wrap_t_of(ch.wrap[t]), all,
                 0.5f, [&](int i, int j, float, float, float, float, float, bool inside) {
                     std::uint8_t& v = cov[static_cast<std::size_t>(j) * size.width + i];
@@ -109,7 +109,7 @@ const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box,
                                                               const BoxFrame& frame) {
     const bool same = selection_valid && box == selection_box;
     if (!same) {
-        selection = detail::select_faces(geo, frame, -1);
+        selection = internal::select_faces(geo, frame, -1);
         selection_box = box;
         selection_valid = true;
     }
@@ -133,7 +133,7 @@ void Stitcher::Impl::next_query() {
 void Stitcher::Impl::mark_open_edges(int image, int channel, std::vector<FaceSetup>& faces) {
     ImageState& st = state(image);
     ImageState::Across& ac = st.across[static_cast<std::size_t>(channel)];
-    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    const internal::Geometry::ChannelUv& ch = geo.channels[channel];
     const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
     if (!ac.built) {
         struct Edge {
@@ -217,7 +217,7 @@ std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel
                                                           const Rect& rect) {
     ImageState& st = state(image);
     ImageState::Bins& b = st.bins[static_cast<std::size_t>(channel)];
-    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    const internal::Geometry::ChannelUv& ch = geo.channels[channel];
     const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
     if (!b.built) {
         b.bins_x = (size.width + kBin - 1) / kBin;
@@ -268,12 +268,12 @@ std::vector<std::uint32_t> Stitcher::Impl::triangles_near(int image, int channel
     return out;
 }
 
-std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer) {
-    std::vector<std::pair<int, Rect>> out;
+std::vector<ImageRect> Stitcher::Impl::plan(const StitchLayer& layer) {
+    std::vector<ImageRect> out;
     if (!validate_layer(layer.box, layer.options).empty()) return out;
-    const BoxFrame frame = detail::make_box_frame(layer.box);
+    const BoxFrame frame = internal::make_box_frame(layer.box);
     const int channel = static_cast<int>(layer.options.target);
-    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    const internal::Geometry::ChannelUv& ch = geo.channels[channel];
     if (ch.image.empty()) return out;
     for (const SelectedFace& f : faces_in_box(layer.box, frame)) {
         if (ch.image[f.triangle] < 0 || (layer.options.facing && !f.facing)) continue;
@@ -288,7 +288,7 @@ std::vector<std::pair<int, Rect>> Stitcher::Impl::plan(const StitchLayer& layer)
 }
 
 StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer& layer,
-                                   const std::vector<std::pair<int, Rect>>* clip) {
+                                   const std::vector<ImageRect>* clip) {
     StitchReport report;
     const StitchOptions& opt = layer.options;
     report.error = validate_layer(layer.box, opt);
@@ -300,9 +300,9 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     if (!report.error.empty()) return report;
 
     // Step 1: the texture cube as a projector.
-    const BoxFrame frame = detail::make_box_frame(layer.box);
+    const BoxFrame frame = internal::make_box_frame(layer.box);
     const int channel = static_cast<int>(opt.target);
-    const detail::Geometry::ChannelUv& ch = geo.channels[channel];
+    const internal::Geometry::ChannelUv& ch = geo.channels[channel];
 
     // Step 3: the faces inside the cube that use the target channel.
     // Every face in the box occludes; those with a texture in the target channel are stamped.
@@ -326,7 +326,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     if (opt.opacity <= 0.0f) return report;  // stamps nothing: leave every texel as it is
 
     // The occlusion rule needs the first surface along each ray: every face in the box occludes.
-    detail::DepthMap& depth = depth_map;
+    internal::DepthMap& depth = depth_map;
     depth.clear();
     if (opt.occlusion) {
         // Resolve occlusion about as finely as the stamp lands in texels (no finer than the
@@ -375,7 +375,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
     const glm::mat3 rot = frame.box_from_world_rotation;
     const float cos_start = std::cos(glm::radians(opt.angle_fade_start));
     const float cos_end = std::cos(glm::radians(opt.angle_fade_end));
-    const std::uint8_t code = detail::radius_code(opt.padding);
+    const std::uint8_t code = internal::radius_code(opt.padding);
     const DetailPyramid& pyr = *layer.detail;
     const float dw = static_cast<float>(pyr.levels[0].width),
                 dh = static_cast<float>(pyr.levels[0].height);
@@ -388,7 +388,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             return report;
         }
         // Data: which components of this image the detail writes, and from which of its own.
-        detail::DataRoute route;
+        internal::DataRoute route;
         const int colours =
             (img.channels == 2 || img.channels == 4) ? img.channels - 1 : img.channels;
         if (mode == Mode::Data) {
@@ -455,7 +455,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         }
         faces.resize(candidates.size());
         std::vector<std::uint8_t> keep(candidates.size(), 0);
-        detail::parallel_for(
+        internal::parallel_for(
             threads, candidates.size(), 1024, [&](std::size_t begin, std::size_t end) {
                 for (std::size_t c = begin; c < end; ++c) {
                     const SelectedFace& f = *candidates[c];
@@ -512,7 +512,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     s.bias = depth.empty() ? 0.0f : depth.bias(s.geometric);
                     s.depth_test =
                         opt.occlusion && !depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
-                    s.footprint = detail::make_footprint(s.detail_dx, s.detail_dy, pyr);
+                    s.footprint = internal::make_footprint(s.detail_dx, s.detail_dy, pyr);
                     keep[c] = 1;
                 }
             });
@@ -545,7 +545,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         const bool fades = opt.angle_fade_start < opt.angle_fade_end || opt.depth_fade > 0.0f;
         auto run_band_typed = [&](int band, auto type_tag) {
             constexpr PixelType kType = decltype(type_tag)::value;
-            using Stored = typename detail::TexelCodec<kType>::Stored;
+            using Stored = typename internal::TexelCodec<kType>::Stored;
             Stored* texels = reinterpret_cast<Stored*>(img.pixels.data());
             const int channels = img.channels;
             const int rows = touched.y1 - touched.y0;
@@ -563,7 +563,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 float cover = opt.opacity;
                 if (fades) {
                     if (opt.angle_fade_start < opt.angle_fade_end) {
-                        if (!border) detail::barycentrics_at(s.uv, x, y, &w0, &w1, &w2);
+                        if (!border) internal::barycentrics_at(s.uv, x, y, &w0, &w1, &w2);
                         const glm::vec3 n = w0 * s.normal[0] + w1 * s.normal[1] + w2 * s.normal[2];
                         const float nl = glm::length(n);
                         cover *= angle_fade(opt, cos_start, cos_end,
@@ -577,15 +577,15 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 }
                 if (s.depth_test && !depth.visible(p, s.bias)) return false;
                 const glm::vec4 sample = bilinear_only
-                                             ? detail::bilinear_sample(pyr.levels[0], dp.x, dp.y)
-                                             : detail::sample_detail(pyr, s.footprint, dp.x, dp.y);
+                                             ? internal::bilinear_sample(pyr.levels[0], dp.x, dp.y)
+                                             : internal::sample_detail(pyr, s.footprint, dp.x, dp.y);
                 Stored* texel = texels + idx * static_cast<std::size_t>(channels);
                 if (mode == Mode::Colour) {
-                    if (!detail::composite_texel<kType>(texel, channels, srgb, opt.blend, sample,
+                    if (!internal::composite_texel<kType>(texel, channels, srgb, opt.blend, sample,
                                                         cover))
                         return false;
                 } else if (mode == Mode::Data) {
-                    if (!detail::composite_data<kType>(texel, route, opt.blend, sample, cover))
+                    if (!internal::composite_data<kType>(texel, route, opt.blend, sample, cover))
                         return false;
                 } else {
                     if (!(sample.a > 0.0f)) return false;
@@ -598,10 +598,10 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                         n = s.n_origin + x * s.n_dx + y * s.n_dy;
                         t = s.t_origin + x * s.t_dx + y * s.t_dy;
                     }
-                    const glm::vec3 d = detail::detail_normal(sample);
+                    const glm::vec3 d = internal::detail_normal(sample);
                     glm::vec3 dt;
-                    if (!detail::detail_in_tangent_space(d, n, t, s.handedness, &dt)) return false;
-                    if (!detail::composite_normal<kType>(texel, dt, sample.a * cover)) return false;
+                    if (!internal::detail_in_tangent_space(d, n, t, s.handedness, &dt)) return false;
+                    if (!internal::composite_normal<kType>(texel, dt, sample.a * cover)) return false;
                 }
                 scratch[idx] = border ? kBorder : kWritten;
                 changed[idx] = std::max(changed[idx], code);
@@ -620,7 +620,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 for (const Rect& lim : limits) {
                     const Rect r = rect_intersection(in_band, lim);
                     if (r.empty()) continue;
-                    detail::for_each_centre_span(
+                    internal::for_each_centre_span(
                         s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r,
                         [&](int jj, int ii, int n, float x, float y) {
                             std::size_t idx =
@@ -658,7 +658,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 for (const Rect& lim : limits) {
                     const Rect r = rect_intersection(in_band, lim);
                     if (r.empty()) continue;
-                    detail::rasterize_uv(
+                    internal::rasterize_uv(
                         s.uv, W, H, wrap_s_of(wrap), wrap_t_of(wrap), r, 1.0f,
                         [&](int i, int j, float x, float y, float w0, float w1, float w2,
                             bool inside) {
@@ -666,7 +666,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                             const std::size_t idx =
                                 static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i);
                             if (scratch[idx] != 0) return;
-                            detail::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
+                            internal::nearest_barycentrics(s.uv, x, y, &w0, &w1, &w2);
                             const glm::vec3 p = w0 * s.box[0] + w1 * s.box[1] + w2 * s.box[2];
                             const glm::vec2 dp((p.x / frame.size.x + 0.5f) * dw,
                                                (0.5f - p.y / frame.size.y) * dh);
@@ -702,7 +702,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         // Step 7 (beyond the paper): what happened, and what will surprise the artist.
         ImageReport ir;
         ir.image = image;
-        std::vector<detail::FaceResult> results;
+        std::vector<internal::FaceResult> results;
         std::vector<std::uint8_t> wrote(faces.size(), 0);
         for (std::size_t fi = 0; fi < faces.size(); ++fi) {
             std::size_t n = 0;
@@ -730,9 +730,9 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 if (wrote[fi]) stamped.push_back(faces[fi].triangle);
             }
             const std::vector<std::uint32_t> near = triangles_near(image, channel, changed);
-            detail::report_shared_texels(geo, channel, image, image_label(image), st.scratch,
+            internal::report_shared_texels(geo, channel, image, image_label(image), st.scratch,
                                          changed, stamped, near, &report.warnings);
-            detail::report_texel_density(results, image_label(image), image, &report.warnings);
+            internal::report_texel_density(results, image_label(image), image, &report.warnings);
         }
         report.texels_written += ir.texels_written;
         report.images.push_back(ir);
@@ -766,11 +766,11 @@ std::size_t Stitcher::Impl::pad(Image& image, int index, const Rect& region) {
         }
     }
     if (!gutter) return 0;
-    return detail::pad_seams(image, st.coverage, st.changed, region, max_radius, &pad_state);
+    return internal::pad_seams(image, st.coverage, st.changed, region, max_radius, &pad_state);
 }
 
 Stitcher::Stitcher(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-    impl_->geo = detail::flatten_scene(scene);
+    impl_->geo = internal::flatten_scene(scene);
     impl_->image_names = scene.image_names;
     impl_->states.resize(scene.image_sizes.size());
     set_threads(static_cast<int>(std::thread::hardware_concurrency()));
@@ -794,7 +794,7 @@ const std::vector<std::uint8_t>& Stitcher::coverage(int image) {
     return impl_->coverage(image);
 }
 
-std::vector<std::pair<int, Rect>> Stitcher::plan(const StitchLayer& layer) {
+std::vector<ImageRect> Stitcher::plan(const StitchLayer& layer) {
     return impl_->plan(layer);
 }
 

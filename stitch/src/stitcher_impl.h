@@ -15,7 +15,7 @@
 
 namespace texstitch {
 
-namespace detail {
+namespace internal {
 // Everything the per-texel loop needs about one face, computed once (step 4: the affine map from
 // texel_xy to box space and to detail pixels).
 struct FaceSetup {
@@ -38,17 +38,17 @@ struct FaceSetup {
     float bias;       // occlusion bias for its slope
     bool depth_test;  // some point of it may be hidden: test each texel
     bool open_edges;  // a UV edge not shared with another stamped face: border texels may need it
-    detail::Footprint footprint;
+    internal::Footprint footprint;
     Rect bounds;  // stored texels it may touch
 };
 
-}  // namespace detail
+}  // namespace internal
 
 inline constexpr int kGutterTile = 32;
 inline constexpr int kBin = 64;
 
 struct Stitcher::Impl {
-    detail::Geometry geo;
+    internal::Geometry geo;
     std::vector<std::string> image_names;
     int threads = 1;
 
@@ -81,22 +81,22 @@ struct Stitcher::Impl {
     std::vector<ImageState> states;
 
     // Buffers reused from stitch to stitch: fresh large allocations cost a page fault per 4 KiB.
-    detail::DepthMap depth_map;
+    internal::DepthMap depth_map;
     std::vector<std::uint8_t> pad_state;
-    std::vector<detail::FaceSetup> face_setups;
+    std::vector<internal::FaceSetup> face_setups;
 
     // The faces in the last box asked about (plan() then stamp() of the same box select once).
-    std::vector<detail::SelectedFace> selection;
+    std::vector<internal::SelectedFace> selection;
     Box selection_box;
     bool selection_valid = false;
-    const std::vector<detail::SelectedFace>& faces_in_box(const Box& box,
-                                                          const detail::BoxFrame& frame);
+    const std::vector<internal::SelectedFace>& faces_in_box(const Box& box,
+                                                          const internal::BoxFrame& frame);
 
     // Ascending indices of the triangles sampling `image` in `channel` whose texel bounds may
     // meet `rect` (from the image's bins).
     std::vector<std::uint32_t> triangles_near(int image, int channel, const Rect& rect);
     // Flags the faces with a UV edge not interior to the stamped set (see stitch.cpp).
-    void mark_open_edges(int image, int channel, std::vector<detail::FaceSetup>& faces);
+    void mark_open_edges(int image, int channel, std::vector<internal::FaceSetup>& faces);
     std::vector<std::uint32_t> stamped_in;  // per triangle: the stitch query that stamps it
     std::vector<std::uint32_t> seen;        // per triangle: the query that last listed it
     std::uint32_t query = 0;                // marks in seen and stamped_in equal to it are current
@@ -107,12 +107,12 @@ struct Stitcher::Impl {
 
     // Texel rects (per image) a layer may write, its seam padding included. Empty if it hits
     // nothing or is invalid.
-    std::vector<std::pair<int, Rect>> plan(const StitchLayer& layer);
+    std::vector<ImageRect> plan(const StitchLayer& layer);
 
     // Stamps one layer. clip: only texels inside the rect of their image are touched (nullptr:
     // everywhere). Marks changed texels in the changed masks; does not pad.
     StitchReport stamp(std::vector<Image>& images, const StitchLayer& layer,
-                       const std::vector<std::pair<int, Rect>>* clip);
+                       const std::vector<ImageRect>* clip);
 
     // Pads the seams of `image` inside `region` from the changed masks.
     std::size_t pad(Image& image, int index, const Rect& region);

@@ -201,7 +201,7 @@ Rect rect_grow(const Rect& r, int by, int width, int height) {
             std::min(height, r.y1 + by)};
 }
 
-void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r) {
+void add_image_rect(std::vector<ImageRect>& list, int image, const Rect& r) {
     if (r.empty()) return;
     for (auto& [i, rect] : list) {
         if (i == image) {
@@ -209,22 +209,22 @@ void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Re
             return;
         }
     }
-    list.emplace_back(image, r);
+    list.push_back(ImageRect{image, r});
 }
 
-void merge_image_rect(std::vector<std::pair<int, Rect>>& list, int image, Rect r) {
+void merge_image_rect(std::vector<ImageRect>& list, int image, Rect r) {
     if (r.empty()) return;
     for (bool merged = true; merged;) {
         merged = false;
         for (std::size_t i = 0; i < list.size(); ++i) {
-            if (list[i].first != image || rect_intersection(list[i].second, r).empty()) continue;
-            r = rect_union(r, list[i].second);
+            if (list[i].image != image || rect_intersection(list[i].texels, r).empty()) continue;
+            r = rect_union(r, list[i].texels);
             list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
             merged = true;
             break;
         }
     }
-    list.emplace_back(image, r);
+    list.push_back(ImageRect{image, r});
 }
 
 Rect grow_by_padding(const Rect& r, int padding, ImageSize size) {

@@ -14,7 +14,7 @@
 #include "geometry.h"
 #include "texstitch/stitch.h"
 
-namespace texstitch::detail {
+namespace texstitch::internal {
 
 inline int wrap_index(int i, int n, Wrap wrap) {
     switch (wrap) {
@@ -281,4 +281,4 @@ inline UvTriangle uv_triangle(const Geometry& g, int channel, std::uint32_t t, i
     return make_uv_triangle(uv[0] * scale, uv[1] * scale, uv[2] * scale);
 }
 
-}  // namespace texstitch::detail
+}  // namespace texstitch::internal

@@ -15,7 +15,7 @@ namespace {
 
 TEST(box_projection, corners_of_the_front_face_map_to_0_and_1) {
     Box box = test::box_at({1, 2, 3}, {2, 4, 1});
-    const detail::BoxFrame f = detail::make_box_frame(box);
+    const internal::BoxFrame f = internal::make_box_frame(box);
     // Top-left of the front face: box (-w/2, +h/2): s = 0, t = 0.
     glm::vec2 st = f.detail_st(f.box_from_world({0, 4, 3.5f}));
     EXPECT_FLOAT_EQ(st.x, 0.0f);
@@ -28,7 +28,7 @@ TEST(box_projection, corners_of_the_front_face_map_to_0_and_1) {
 TEST(box_projection, rotation_turns_box_axes_into_scene_axes) {
     // 90 degrees about +Y: box +X is scene -Z, box +Z (front) is scene +X.
     const glm::quat q = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
-    const detail::BoxFrame f = detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1}, q));
+    const internal::BoxFrame f = internal::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1}, q));
     const glm::vec3 p = f.box_from_world({0.3f, 0.0f, 0.0f});
     EXPECT_NEAR(p.z, 0.3f, 1e-6f);
     const glm::vec3 r = f.box_from_world({0.0f, 0.0f, -0.2f});
@@ -40,15 +40,15 @@ TEST(box_projection, rotation_turns_box_axes_into_scene_axes) {
 
 TEST(face_selection, triangle_crossing_the_box_with_all_vertices_outside_is_selected) {
     const glm::vec3 half(0.5f);
-    EXPECT_TRUE(detail::triangle_overlaps_box({-5, -0.1f, 0}, {5, -0.1f, 0}, {0, 5, 0}, half));
+    EXPECT_TRUE(internal::triangle_overlaps_box({-5, -0.1f, 0}, {5, -0.1f, 0}, {0, 5, 0}, half));
 }
 
 TEST(face_selection, triangle_whose_bounds_overlap_but_plane_misses_is_rejected) {
     const glm::vec3 half(0.5f);
     // The plane x + y + z = 2.0 misses the unit box (nearest corner sum is 1.5), although the
     // triangle's bounds overlap the box.
-    EXPECT_FALSE(detail::triangle_overlaps_box({2, 0, 0}, {0, 2, 0}, {0, 0, 2}, half));
-    EXPECT_TRUE(detail::triangle_overlaps_box({1.4f, 0, 0}, {0, 1.4f, 0}, {0, 0, 1.4f}, half));
+    EXPECT_FALSE(internal::triangle_overlaps_box({2, 0, 0}, {0, 2, 0}, {0, 0, 2}, half));
+    EXPECT_TRUE(internal::triangle_overlaps_box({1.4f, 0, 0}, {0, 1.4f, 0}, {0, 0, 1.4f}, half));
 }
 
 TEST(face_selection, sliver_beyond_a_box_edge_is_rejected) {
@@ -56,30 +56,30 @@ TEST(face_selection, sliver_beyond_a_box_edge_is_rejected) {
     // A thin sliver near the box's (+x, +y) edge, running along z, tilted so that only an
     // edge-cross-axis separates it: its bounds and its plane both overlap the box.
     EXPECT_FALSE(
-        detail::triangle_overlaps_box({1.2f, 0.0f, -1}, {0.0f, 1.2f, -1}, {0.0f, 1.2f, 1}, half));
+        internal::triangle_overlaps_box({1.2f, 0.0f, -1}, {0.0f, 1.2f, -1}, {0.0f, 1.2f, 1}, half));
     EXPECT_TRUE(
-        detail::triangle_overlaps_box({0.9f, 0.0f, -1}, {0.0f, 0.9f, -1}, {0.0f, 0.9f, 1}, half));
+        internal::triangle_overlaps_box({0.9f, 0.0f, -1}, {0.0f, 0.9f, -1}, {0.0f, 0.9f, 1}, half));
 }
 
 TEST(face_selection, facing_follows_the_geometric_normal) {
     Scene s = test::scene_of({test::unit_quad()}, 8, 8);
-    const detail::Geometry g = detail::flatten_scene(s);
+    const internal::Geometry g = internal::flatten_scene(s);
     auto faces =
-        detail::select_faces(g, detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1})), 0);
+        internal::select_faces(g, internal::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1})), 0);
     ASSERT_EQ(faces.size(), 2u);
     EXPECT_TRUE(faces[0].facing && faces[1].facing);
     const glm::quat flip = glm::angleAxis(glm::radians(180.0f), glm::vec3(0, 1, 0));
-    faces = detail::select_faces(
-        g, detail::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1}, flip)), 0);
+    faces = internal::select_faces(
+        g, internal::make_box_frame(test::box_at({0, 0, 0}, {1, 1, 1}, flip)), 0);
     ASSERT_EQ(faces.size(), 2u);
     EXPECT_FALSE(faces[0].facing || faces[1].facing);
 }
 
 TEST(uv_raster, conservative_coverage_includes_partly_covered_texels) {
     // Triangle (0.2, 0.2) - (3.8, 0.2) - (0.2, 3.8) in texel_xy.
-    const detail::UvTriangle t = detail::make_uv_triangle({0.2f, 0.2f}, {3.8f, 0.2f}, {0.2f, 3.8f});
+    const internal::UvTriangle t = internal::make_uv_triangle({0.2f, 0.2f}, {3.8f, 0.2f}, {0.2f, 3.8f});
     int inside = 0, touched = 0;
-    detail::rasterize_uv(t, 8, 8, Wrap::ClampToEdge, Wrap::ClampToEdge, Rect{0, 0, 8, 8}, 0.5f,
+    internal::rasterize_uv(t, 8, 8, Wrap::ClampToEdge, Wrap::ClampToEdge, Rect{0, 0, 8, 8}, 0.5f,
                          [&](int, int, float, float, float, float, float, bool in) {
                              ++touched;
                              inside += in ? 1 : 0;
@@ -92,27 +92,27 @@ TEST(uv_raster, conservative_coverage_includes_partly_covered_texels) {
 }
 
 TEST(uv_raster, repeat_wraps_a_triangle_shifted_by_one_tile) {
-    const detail::UvTriangle t =
-        detail::make_uv_triangle({8.0f, 8.0f}, {16.0f, 8.0f}, {8.0f, 16.0f});
+    const internal::UvTriangle t =
+        internal::make_uv_triangle({8.0f, 8.0f}, {16.0f, 8.0f}, {8.0f, 16.0f});
     int min_i = 100, max_i = -1;
-    detail::rasterize_uv(t, 8, 8, Wrap::Repeat, Wrap::Repeat, Rect{0, 0, 8, 8}, 0.0f,
+    internal::rasterize_uv(t, 8, 8, Wrap::Repeat, Wrap::Repeat, Rect{0, 0, 8, 8}, 0.0f,
                          [&](int i, int, float, float, float, float, float, bool) {
                              min_i = std::min(min_i, i);
                              max_i = std::max(max_i, i);
                          });
     EXPECT_EQ(min_i, 0);
     EXPECT_EQ(max_i, 7);
-    EXPECT_EQ(detail::wrap_index(-1, 8, Wrap::MirroredRepeat), 0);
-    EXPECT_EQ(detail::wrap_index(9, 8, Wrap::MirroredRepeat), 6);
-    EXPECT_EQ(detail::wrap_index(8, 8, Wrap::ClampToEdge), -1);
+    EXPECT_EQ(internal::wrap_index(-1, 8, Wrap::MirroredRepeat), 0);
+    EXPECT_EQ(internal::wrap_index(9, 8, Wrap::MirroredRepeat), 6);
+    EXPECT_EQ(internal::wrap_index(8, 8, Wrap::ClampToEdge), -1);
 }
 
 TEST(pixel_codec, srgb8_round_trips_every_byte_and_rounds_like_the_formula) {
-    const detail::Srgb8& s = detail::srgb8();
+    const internal::Srgb8& s = internal::srgb8();
     for (int i = 0; i < 256; ++i) EXPECT_EQ(s.encode(s.decode[i]), i);
     for (int k = 0; k <= 1000; ++k) {
         const float l = static_cast<float>(k) / 1000.0f;
-        const long expected = std::lround(255.0 * static_cast<double>(detail::linear_to_srgb(l)));
+        const long expected = std::lround(255.0 * static_cast<double>(internal::linear_to_srgb(l)));
         EXPECT_NEAR(static_cast<long>(s.encode(l)), expected, 1) << l;
     }
 }
@@ -122,17 +122,17 @@ TEST(detail_sampling, magnification_is_bilinear_and_minification_averages) {
     ASSERT_EQ(prepare_detail(test::solid_image(128, 128, 1, 2, 3), true, &pyramid),
               "");  // 8 levels
     const glm::vec2 id_x(1, 0), id_y(0, 1);
-    detail::Footprint fp = detail::make_footprint(id_x, id_y, pyramid);
+    internal::Footprint fp = internal::make_footprint(id_x, id_y, pyramid);
     EXPECT_EQ(fp.taps, 1);
     EXPECT_EQ(fp.level, 0.0f);
     // Four detail pixels per texel in both directions: mip level 2, one tap.
-    fp = detail::make_footprint({4, 0}, {0, 4}, pyramid);
+    fp = internal::make_footprint({4, 0}, {0, 4}, pyramid);
     EXPECT_EQ(fp.taps, 1);
     EXPECT_NEAR(fp.level, 2.0f, 1e-6f);
     EXPECT_EQ(fp.level0, 2);
     EXPECT_FLOAT_EQ(fp.scale0.x, 0.25f);
     // Anisotropic 8:1 footprint: level 0, 8 taps along x.
-    fp = detail::make_footprint({8, 0}, {0, 1}, pyramid);
+    fp = internal::make_footprint({8, 0}, {0, 1}, pyramid);
     EXPECT_EQ(fp.taps, 8);
     EXPECT_NEAR(fp.level, 0.0f, 1e-6f);
     EXPECT_NEAR(std::fabs(fp.step.x), 1.0f, 1e-5f);

@@ -537,7 +537,7 @@ TEST(live_preview, moving_a_box_restitches_to_the_same_bytes_as_a_full_apply) {
     check("reordered");
     stack.pop_back();
     check("deleted a layer");
-    std::vector<std::pair<int, Rect>> dirty;
+    std::vector<ImageRect> dirty;
     preview.update(stack, &dirty);
     EXPECT_TRUE(dirty.empty()) << "nothing changed, nothing redone";
 }

@@ -239,7 +239,7 @@ app::CollectedLayers Document::collect_layers() {
     return c;
 }
 
-bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
+bool Document::update_preview(std::vector<ImageRect>* dirty) {
     if (!loaded() || previewed_revision_ == revision_) return false;
     previewed_revision_ = revision_;
     app::CollectedLayers c = collect_layers();
@@ -252,7 +252,7 @@ bool Document::update_preview(std::vector<std::pair<int, Rect>>* dirty) {
     return true;
 }
 
-bool Document::update_draft(std::vector<std::pair<int, Rect>>* dirty) {
+bool Document::update_draft(std::vector<ImageRect>* dirty) {
     if (!draft_ || drafted_revision_ == revision_) return false;
     drafted_revision_ = revision_;
     // The panels keep showing the last exact stitch's report, owners and errors.

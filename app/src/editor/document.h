@@ -71,7 +71,7 @@ class Document {
 
     // Re-stitches what changed since the last call (nothing when nothing did). `dirty`
     // receives the texel rects of the images that changed, for upload. Returns true if it ran.
-    bool update_preview(std::vector<std::pair<int, Rect>>* dirty);
+    bool update_preview(std::vector<ImageRect>* dirty);
     const std::vector<Image>& preview_images() const { return preview_->images(); }
     const std::vector<Image>& source_images() const { return preview_->sources(); }
     // The latest report, and which stitch of the project each of its entries belongs to.
@@ -88,7 +88,7 @@ class Document {
     static constexpr int kDraftThreshold = 2048, kDraftSize = 1024;
     int draft_scale() const { return draft_scale_; }
     // Like update_preview, into the draft; `dirty` receives rects of the draft images.
-    bool update_draft(std::vector<std::pair<int, Rect>>* dirty);
+    bool update_draft(std::vector<ImageRect>* dirty);
     double last_draft_ms() const { return last_draft_ms_; }
     // The draft's images (empty when there is no draft), each reduced by draft_scale().
     const std::vector<Image>& draft_images() const;

@@ -40,7 +40,7 @@ constexpr int kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258, kKeyBackspace = 
               kKeySpace = 32, kKeyKpEnter = 335;
 
 // Dirty rects grouped per image, so that each texture is uploaded (and its mipmaps rebuilt) once.
-std::map<int, std::vector<Rect>> by_image(const std::vector<std::pair<int, Rect>>& dirty) {
+std::map<int, std::vector<Rect>> by_image(const std::vector<ImageRect>& dirty) {
     std::map<int, std::vector<Rect>> out;
     for (const auto& [image, rect] : dirty) out[image].push_back(rect);
     return out;
@@ -391,7 +391,7 @@ int Editor::detail_texture(const io::ProjectStitch& stitch) {
 
 void Editor::upload_preview() {
     stats_.draft = false;
-    std::vector<std::pair<int, Rect>> dirty;
+    std::vector<ImageRect> dirty;
     // While a drag moves a stitch over large textures, the draft (reduced resolution, drawn from
     // its own small textures) keeps the view interactive; the first frame after the drag
     // re-stitches exactly and shows the images' own textures again.

@@ -24,7 +24,7 @@ class LivePreview {
     // `dirty` (optional) receives the rects of each image that changed, for texture upload.
     // Returns the report of the latest full application of each layer.
     const StackReport& update(const std::vector<StitchLayer>& layers,
-                              std::vector<std::pair<int, Rect>>* dirty = nullptr);
+                              std::vector<ImageRect>* dirty = nullptr);
 
     // Forgets the previous layers and restores the sources: the next update() stitches every
     // layer afresh. For when the details previous layers pointed at were freed.
@@ -36,7 +36,7 @@ class LivePreview {
   private:
     struct Footprint {
         StitchLayer layer;
-        std::vector<std::pair<int, Rect>> rects;  // per image: stamped texels grown by padding
+        std::vector<ImageRect> rects;  // per image: stamped texels grown by padding
     };
     Stitcher& stitcher_;
     std::vector<Image> sources_;

@@ -30,14 +30,21 @@ struct Rect {
     bool empty() const { return x0 >= x1 || y0 >= y1; }
     long long area() const { return empty() ? 0 : 1LL * (x1 - x0) * (y1 - y0); }
 };
+// A rect of texels in one image of the scene (an index into Scene::image_sizes): how the stitch
+// module names "these texels of that texture" everywhere a list spans several images.
+struct ImageRect {
+    int image = -1;
+    Rect texels;
+};
+
 Rect rect_union(const Rect& a, const Rect& b);
 Rect rect_intersection(const Rect& a, const Rect& b);
 Rect rect_grow(const Rect& r, int by, int width, int height);  // clamped to the image
 // Adds `r` to the entry for `image` in a per-image list of rects (their union), or appends one.
-void add_image_rect(std::vector<std::pair<int, Rect>>& list, int image, const Rect& r);
+void add_image_rect(std::vector<ImageRect>& list, int image, const Rect& r);
 // Adds `r` to a per-image list of disjoint rects: it is merged with every rect of that image it
 // overlaps (their bounding rect), until it overlaps none; rects far apart stay apart.
-void merge_image_rect(std::vector<std::pair<int, Rect>>& list, int image, Rect r);
+void merge_image_rect(std::vector<ImageRect>& list, int image, Rect r);
 // `r` grown by a stitch's seam padding, clamped to the image; the whole image for kPaddingFill.
 Rect grow_by_padding(const Rect& r, int padding, ImageSize size);
 
@@ -119,7 +126,7 @@ struct ImageReport {
     Rect changed;                    // bounding rect of the stamped texels
     // The stamped texels as disjoint rects (one per group of overlapping face bounds, so a
     // stamp on two distant UV islands gives two), entries of this image only.
-    std::vector<std::pair<int, Rect>> parts;
+    std::vector<ImageRect> parts;
 };
 
 struct StitchReport {
@@ -176,7 +183,7 @@ class Stitcher {
     // The images `layer` would stamp, each with the texel rects it may touch (its seam padding
     // included; an image appears once per group of overlapping face bounds). Cheap: face selection
     // only. Lets a caller decode just the textures it needs.
-    std::vector<std::pair<int, Rect>> plan(const StitchLayer& layer);
+    std::vector<ImageRect> plan(const StitchLayer& layer);
 
     // The texels of `image` that some triangle covers (1 = partly, 2 = texel centre inside),
     // 0 = gutter. Built on first use and cached. Row-major, image-sized.
