@@ -9,11 +9,24 @@
 #include <vector>
 
 #include "editor/editor.h"
+#include "editor/keys.h"
 #include "host.h"
 
 namespace texstitch::app {
 
 namespace {
+
+// The editor reads io.KeysDown by the codes ImGui's GLFW backend writes there: GLFW's.
+static_assert(editor::kKeySpace == GLFW_KEY_SPACE && editor::kKeyEscape == GLFW_KEY_ESCAPE &&
+              editor::kKeyEnter == GLFW_KEY_ENTER && editor::kKeyTab == GLFW_KEY_TAB &&
+              editor::kKeyBackspace == GLFW_KEY_BACKSPACE &&
+              editor::kKeyInsert == GLFW_KEY_INSERT && editor::kKeyDelete == GLFW_KEY_DELETE &&
+              editor::kKeyRight == GLFW_KEY_RIGHT && editor::kKeyLeft == GLFW_KEY_LEFT &&
+              editor::kKeyDown == GLFW_KEY_DOWN && editor::kKeyUp == GLFW_KEY_UP &&
+              editor::kKeyPageUp == GLFW_KEY_PAGE_UP &&
+              editor::kKeyPageDown == GLFW_KEY_PAGE_DOWN && editor::kKeyHome == GLFW_KEY_HOME &&
+              editor::kKeyEnd == GLFW_KEY_END && editor::kKeyKeypadEnter == GLFW_KEY_KP_ENTER &&
+              GLFW_KEY_A == 'A' && GLFW_KEY_Z == 'Z');
 
 void on_glfw_error(int code, const char* text) {
     std::fprintf(stderr, "texstitch: GLFW error %d: %s\n", code, text);

@@ -14,6 +14,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "editor/editor.h"
+#include "editor/keys.h"
 #include "support/osmesa_context.h"
 #include "support/scaled_sample.h"
 #include "support/temp_dir.h"
@@ -301,7 +302,7 @@ TEST_F(EditorWindow, camera_follow_moves_the_cube_with_the_orbit_until_dropped) 
     key('C');
     ASSERT_TRUE(editor_->following_camera());
     drag(c, c + glm::vec2(-50.0f, 0.0f), ImGuiMouseButton_Middle);
-    key(256);  // Escape
+    key(editor::kKeyEscape);
     EXPECT_FALSE(editor_->following_camera());
     EXPECT_EQ(box(0).center, dropped.center);
     EXPECT_EQ(box(0).rotation, dropped.rotation);
@@ -349,7 +350,7 @@ TEST_F(EditorWindow, undo_and_redo_restore_the_project_from_the_keyboard) {
     ASSERT_NE(moved, original);
     EXPECT_TRUE(editor_->document().modified());
     EXPECT_EQ(editor_->window_title(), "tattoo.json * - texstitch");
-    key(261);  // Delete: removes the stitch
+    key(editor::kKeyDelete);  // removes the stitch
     ASSERT_EQ(editor_->document().project().stitches.size(), 1u);
     key('Z', true);
     EXPECT_EQ(io::project_to_json(editor_->document().project()), moved);
@@ -588,7 +589,7 @@ TEST_F(EditorWindow, quitting_with_unsaved_changes_asks_first) {
 
 TEST_F(EditorWindow, quitting_after_an_edit_shows_the_prompt) {
     open_sample();
-    key(261);  // Delete: nothing selected after open? the last stitch is selected
+    key(editor::kKeyDelete);  // the last stitch is selected after open
     ASSERT_TRUE(editor_->document().modified());
     editor_->request_quit();
     frame();

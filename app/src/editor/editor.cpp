@@ -19,6 +19,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "editor/file_browser.h"
+#include "editor/keys.h"
 #include "editor/placement.h"
 #include "texstitch/io/files.h"
 
@@ -32,12 +33,6 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
-
-// GLFW key codes (ImGui's GLFW backend indexes io.KeysDown with them).
-constexpr int kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258, kKeyBackspace = 259,
-              kKeyDelete = 261, kKeyRight = 262, kKeyLeft = 263, kKeyDown = 264, kKeyUp = 265,
-              kKeyPageUp = 266, kKeyPageDown = 267, kKeyHome = 268, kKeyEnd = 269, kKeyInsert = 260,
-              kKeySpace = 32, kKeyKpEnter = 335;
 
 // Dirty rects grouped per image, so that each texture is uploaded (and its mipmaps rebuilt) once.
 std::map<int, std::vector<Rect>> by_image(const std::vector<ImageRect>& dirty) {
@@ -220,7 +215,7 @@ void Editor::set_default_key_map(ImGuiIO& io) {
     io.KeyMap[ImGuiKey_Space] = kKeySpace;
     io.KeyMap[ImGuiKey_Enter] = kKeyEnter;
     io.KeyMap[ImGuiKey_Escape] = kKeyEscape;
-    io.KeyMap[ImGuiKey_KeyPadEnter] = kKeyKpEnter;
+    io.KeyMap[ImGuiKey_KeyPadEnter] = kKeyKeypadEnter;
     io.KeyMap[ImGuiKey_A] = 'A';
     io.KeyMap[ImGuiKey_C] = 'C';
     io.KeyMap[ImGuiKey_V] = 'V';
@@ -1673,7 +1668,7 @@ void Editor::shortcuts() {
         else
             start_follow();
     }
-    if (following_ && (pressed(kKeyEnter) || pressed(kKeyKpEnter))) end_follow(true);
+    if (following_ && (pressed(kKeyEnter) || pressed(kKeyKeypadEnter))) end_follow(true);
     if (following_ && pressed(kKeyEscape)) end_follow(false);
     if (pressed(kKeyDelete) && !following_) delete_selected();
 }
