@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "editor/view_options.h"
+
 namespace texstitch::app {
 
 struct ScreenshotOptions {
@@ -12,8 +14,8 @@ struct ScreenshotOptions {
     int width = 1600, height = 1000;
     float yaw_degrees = 0.0f, pitch_degrees = 9.0f;  // the view of the model
     bool has_view = false;
-    int select = -1;    // stitch to select (0-based), -1: the editor's default (the top one)
-    int boxes = 0;      // 0 all, 1 the selected one only, 2 none (see editor::BoxesShown)
+    int select = -1;  // stitch to select (0-based), -1: the editor's default (the top one)
+    editor::BoxesShown boxes = editor::BoxesShown::All;
     float zoom = 1.0f;  // > 1 moves the camera closer to what it looks at
 };
 

@@ -106,7 +106,7 @@ int draw_and_write(const ScreenshotOptions& options, GLuint fbo) {
     }
     if (options.select >= 0) editor.select(options.select);
     editor.camera().distance /= options.zoom;
-    editor.set_boxes_shown(static_cast<editor::BoxesShown>(options.boxes));
+    editor.set_boxes_shown(options.boxes);
     for (int i = 0; i < 3; ++i) {
         glBindFramebuffer(GL_FRAMEBUFFER, fbo);
         editor.frame();

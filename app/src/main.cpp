@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "texstitch: --boxes needs all, selected or none\n");
                 return kExitUsage;
             }
-            shot.boxes = b == "all" ? 0 : (b == "selected" ? 1 : 2);
+            shot.boxes = b == "all"        ? texstitch::editor::BoxesShown::All
+                         : b == "selected" ? texstitch::editor::BoxesShown::Selected
+                                           : texstitch::editor::BoxesShown::None;
         } else if (a == "--zoom") {
             const std::string* v = value("a factor");
             if (!v || std::sscanf(v->c_str(), "%f", &shot.zoom) != 1 || !(shot.zoom >= 0.01f) ||

@@ -15,6 +15,7 @@
 
 #include "editor/document.h"
 #include "editor/gizmo.h"
+#include "editor/view_options.h"
 #include "texstitch/engine/renderer.h"
 
 struct ImGuiIO;
@@ -26,10 +27,6 @@ struct LogEntry {
     Level level = Level::Info;
     std::string text;
 };
-
-// Which texture cubes the viewport draws: all, only the selected one, or none (to look at the
-// result alone). B cycles through them.
-enum class BoxesShown { All, Selected, None };
 
 // Timings of the latest frame, in milliseconds.
 struct FrameStats {
