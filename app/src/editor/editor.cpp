@@ -337,12 +337,7 @@ std::string Editor::window_title() const {
 }
 
 GizmoView Editor::gizmo_view() const {
-    GizmoView v;
-    v.camera = camera_;
-    v.width = std::max(viewport_.width, 1);
-    v.height = std::max(viewport_.height, 1);
-    v.camera.aspect = static_cast<float>(v.width) / static_cast<float>(v.height);
-    return v;
+    return editor::gizmo_view(camera_, viewport_.width, viewport_.height);
 }
 
 glm::vec2 Editor::view_centre() const {
@@ -351,9 +346,7 @@ glm::vec2 Editor::view_centre() const {
 }
 
 std::optional<SurfaceHit> Editor::surface_at(glm::vec2 viewport_px) const {
-    const GizmoView gv = gizmo_view();
-    return pick_surface(document_.scene(), ray_through_pixel(gv.camera, viewport_px.x,
-                                                             viewport_px.y, gv.width, gv.height));
+    return pick_surface(document_.scene(), gizmo_view(), viewport_px);
 }
 
 void Editor::commit(io::Project next, unsigned gesture) {
@@ -1458,8 +1451,7 @@ void Editor::viewport_window() {
             auto P = [&](glm::vec2 p) { return ImVec2(o.x + p.x, o.y + p.y); };
             const GizmoHandle active_handle = ui_->gizmo ? ui_->gizmo->handle() : ui_->hot;
             for (int a = 0; a < 3; ++a) {
-                const bool hot =
-                    active_handle == static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::X) + a);
+                const bool hot = active_handle == axis_handle(a);
                 const ImU32 c = axis_colour(a, hot);
                 if (gizmo_mode_ == GizmoMode::Rotate) {
                     const std::vector<glm::vec2>& ring = g->rings[static_cast<std::size_t>(a)];

@@ -24,6 +24,19 @@ engine::OrbitCamera camera_for(const GizmoView& view) {
 
 }  // namespace
 
+GizmoView gizmo_view(const engine::OrbitCamera& camera, int width, int height) {
+    GizmoView v;
+    v.camera = camera;
+    v.width = std::max(width, 1);
+    v.height = std::max(height, 1);
+    v.camera.aspect = static_cast<float>(v.width) / static_cast<float>(v.height);
+    return v;
+}
+
+std::optional<SurfaceHit> pick_surface(const Scene& scene, const GizmoView& view, glm::vec2 px) {
+    return pick_surface(scene, ray_through_pixel(view.camera, px.x, px.y, view.width, view.height));
+}
+
 std::optional<glm::vec2> to_screen(const GizmoView& view, const glm::vec3& point) {
     const glm::vec4 clip = camera_for(view).view_projection() * glm::vec4(point, 1.0f);
     if (clip.w <= 1e-6f) return std::nullopt;
@@ -83,7 +96,7 @@ GizmoHandle gizmo_hit(GizmoMode mode, const Box& box, const GizmoView& view, glm
         }
         if (d <= best_d) {
             best_d = d;
-            best = static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::X) + a);
+            best = axis_handle(a);
         }
     }
     return best;
@@ -99,8 +112,7 @@ GizmoDrag::GizmoDrag(GizmoMode mode, GizmoHandle handle, const Box& box, const G
       keep_aspect_(keep_aspect) {
     view_.camera = camera_for(view);
     if (handle == GizmoHandle::X || handle == GizmoHandle::Y || handle == GizmoHandle::Z) {
-        const int a = static_cast<int>(handle) - static_cast<int>(GizmoHandle::X);
-        axis_ = glm::normalize(glm::mat3_cast(glm::normalize(box.rotation))[a]);
+        axis_ = glm::normalize(glm::mat3_cast(glm::normalize(box.rotation))[handle_axis(handle)]);
     }
     if (mode == GizmoMode::Rotate && handle != GizmoHandle::None) {
         const auto p = plane_point(mouse, axis_);
@@ -176,13 +188,13 @@ Box GizmoDrag::update(glm::vec2 mouse) const {
             if (t0_ok_ && t && std::abs(t0_) > 1e-6f) factor = *t / t0_;
         }
         factor = std::max(factor, 1e-3f);
-        const int a = static_cast<int>(handle_) - static_cast<int>(GizmoHandle::X);
         if (handle_ == GizmoHandle::Centre) {
             box.size = start_.size * factor;
-        } else if (keep_aspect_ && a < 2) {
+        } else if (keep_aspect_ && handle_ != GizmoHandle::Z) {
             box.size.x = start_.size.x * factor;  // width and height together keep the detail's
             box.size.y = start_.size.y * factor;  // aspect ratio
         } else {
+            const int a = handle_axis(handle_);
             box.size[a] = start_.size[a] * factor;
         }
     }

@@ -18,11 +18,25 @@ enum class GizmoMode { Translate, Rotate, Scale };
 // Axis handles, and the centre handle: free move in the view plane, or uniform scale.
 enum class GizmoHandle { None, X, Y, Z, Centre };
 
+// The handle of box axis 0 (X), 1 (Y) or 2 (Z), and the axis of an axis handle.
+constexpr GizmoHandle axis_handle(int axis) {
+    return axis == 0 ? GizmoHandle::X : axis == 1 ? GizmoHandle::Y : GizmoHandle::Z;
+}
+constexpr int handle_axis(GizmoHandle handle) {
+    return handle == GizmoHandle::X ? 0 : handle == GizmoHandle::Y ? 1 : 2;
+}
+
 // The viewport the gizmo lives in: pixels, y down, origin at the viewport's top-left.
 struct GizmoView {
     engine::OrbitCamera camera;
     int width = 1, height = 1;
 };
+
+// `camera` seen in a viewport of width x height pixels (each at least 1), its aspect set to match.
+GizmoView gizmo_view(const engine::OrbitCamera& camera, int width, int height);
+
+// The model's surface under viewport pixel `px` (y down), if any.
+std::optional<SurfaceHit> pick_surface(const Scene& scene, const GizmoView& view, glm::vec2 px);
 
 // A scene point in viewport pixels; nullopt when it is behind the camera.
 std::optional<glm::vec2> to_screen(const GizmoView& view, const glm::vec3& point);
