@@ -164,12 +164,18 @@ bool Document::redo() {
     return true;
 }
 
-const LoadedDetail& Document::detail_of(const io::ProjectStitch& stitch) {
+const LoadedDetail& Document::detail_of(const io::ProjectStitch& stitch) const {
     return details_.image(io::resolve_path(project(), stitch.detail));
 }
 
-const LoadedDetail& Document::image_of(const std::string& project_path) {
+const LoadedDetail& Document::image_of(const std::string& project_path) const {
     return details_.image(io::resolve_path(project(), project_path));
+}
+
+const StitchReport* Document::report_of(int index) const {
+    const auto it = std::find(report_stitches_.begin(), report_stitches_.end(), index);
+    if (it == report_stitches_.end()) return nullptr;
+    return &report_.stitches[static_cast<std::size_t>(it - report_stitches_.begin())];
 }
 
 std::string Document::add_stitch(const std::string& image_path, const Box& box, int* index) {

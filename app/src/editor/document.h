@@ -55,10 +55,10 @@ class Document {
     // Incremented by every edit, undo and redo.
     std::uint64_t revision() const { return revision_; }
 
-    // The detail a stitch uses (loaded on first use; check ->error).
-    const LoadedDetail& detail_of(const io::ProjectStitch& stitch);
+    // The detail a stitch uses (decoded on first use, then cached; check ->error).
+    const LoadedDetail& detail_of(const io::ProjectStitch& stitch) const;
     // Any image a stitch names (a further map, the mask), by its path in the project.
-    const LoadedDetail& image_of(const std::string& project_path);
+    const LoadedDetail& image_of(const std::string& project_path) const;
     // Adds a stitch on top of the stack showing `image_path` in `box`, as a new undo step.
     // Returns "" or the image's error (nothing is added then).
     std::string add_stitch(const std::string& image_path, const Box& box, int* index);
@@ -77,6 +77,9 @@ class Document {
     // The latest report, and which stitch of the project each of its entries belongs to.
     const StackReport& report() const { return report_; }
     const std::vector<int>& report_stitches() const { return report_stitches_; }
+    // The report entry of stitch `index` of the project (its own detail's, when it has further
+    // maps), or nullptr when the last exact stitch did not stamp it (hidden, or an error).
+    const StitchReport* report_of(int index) const;
     // Errors of stitches that could not be previewed (detail unreadable, bad box), per stitch.
     const std::map<int, std::string>& stitch_errors() const { return stitch_errors_; }
     double last_stitch_ms() const { return last_stitch_ms_; }
@@ -123,6 +126,7 @@ class Document {
     void recover(const io::Project& recovered);
 
     Stitcher& stitcher() { return *stitcher_; }
+    const Stitcher& stitcher() const { return *stitcher_; }
 
   private:
     std::unique_ptr<io::Model> model_;
@@ -139,7 +143,7 @@ class Document {
     std::string image_for_stitch(int index, const std::string& image_path, std::string* absolute,
                                  const LoadedDetail** image);
     double last_draft_ms_ = 0.0;
-    app::DetailCache details_;
+    mutable app::DetailCache details_;  // a cache: filled by const lookups too
     std::string project_path_;
     std::string saved_json_;
     std::string opened_path_;  // the file opened (or last saved as): the recovery file's key

@@ -1090,18 +1090,14 @@ void Editor::stitch_panel() {
     }
     ImGui::PopItemWidth();
     // What the stitch did.
-    const std::vector<int>& owners = document_.report_stitches();
-    const auto it = std::find(owners.begin(), owners.end(), selected_);
     if (ImGui::CollapsingHeader("Result", ImGuiTreeNodeFlags_DefaultOpen)) {
         const auto err = document_.stitch_errors().find(selected_);
         if (err != document_.stitch_errors().end()) {
             ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "Not applied: %s", err->second.c_str());
-        } else if (it != owners.end()) {
-            const StitchReport& r =
-                document_.report().stitches[static_cast<std::size_t>(it - owners.begin())];
-            ImGui::Text("%s faces in the box, %s facing", with_commas(r.faces_selected).c_str(),
-                        with_commas(r.faces_facing).c_str());
-            ImGui::Text("%s texels written", with_commas(r.texels_written).c_str());
+        } else if (const StitchReport* r = document_.report_of(selected_)) {
+            ImGui::Text("%s faces in the box, %s facing", with_commas(r->faces_selected).c_str(),
+                        with_commas(r->faces_facing).c_str());
+            ImGui::Text("%s texels written", with_commas(r->texels_written).c_str());
         } else {
             ImGui::TextDisabled("Hidden: not stitched.");
         }
@@ -1125,12 +1121,8 @@ void Editor::texture_panel() {
     // Follow the selected stitch's target texture unless the artist picked one.
     if (ui_->texture_auto || ui_->texture_image < 0) {
         int image = -1;
-        const std::vector<int>& owners = document_.report_stitches();
-        const auto it = std::find(owners.begin(), owners.end(), selected_);
-        if (it != owners.end()) {
-            const StitchReport& r =
-                document_.report().stitches[static_cast<std::size_t>(it - owners.begin())];
-            for (const ImageReport& ir : r.images)
+        if (const StitchReport* r = document_.report_of(selected_)) {
+            for (const ImageReport& ir : r->images)
                 if (ir.texels_written > 0) {
                     image = ir.image;
                     break;
@@ -1499,14 +1491,9 @@ void Editor::viewport_window() {
             const auto err = document_.stitch_errors().find(selected_);
             if (err != document_.stitch_errors().end())
                 line(IM_COL32(255, 115, 100, 255), "Not applied: " + err->second);
-            const std::vector<int>& owners = document_.report_stitches();
-            const auto it = std::find(owners.begin(), owners.end(), selected_);
-            if (it != owners.end()) {
-                const StitchReport& r =
-                    document_.report().stitches[static_cast<std::size_t>(it - owners.begin())];
-                for (const Warning& w : r.warnings)
+            if (const StitchReport* r = document_.report_of(selected_))
+                for (const Warning& w : r->warnings)
                     line(IM_COL32(255, 205, 90, 255), "! " + w.message);
-            }
         }
     }
     ImGui::End();
