@@ -349,8 +349,8 @@ std::optional<SurfaceHit> Editor::surface_at(glm::vec2 viewport_px) const {
     return pick_surface(document_.scene(), gizmo_view(), viewport_px);
 }
 
-void Editor::commit(io::Project next, unsigned gesture) {
-    const bool same = gesture != 0 && gesture == active_gesture_;
+void Editor::commit(io::Project next, Gesture gesture) {
+    const bool same = gesture != Gesture::None && gesture == active_gesture_;
     document_.edit(std::move(next), !same);
     active_gesture_ = gesture;
 }
@@ -384,7 +384,8 @@ void Editor::upload_preview() {
     // its own small textures) keeps the view interactive; the first frame after the drag
     // re-stitches exactly and shows the images' own textures again.
     const bool dragging = ui_->drag == Ui::Drag::Gizmo || ui_->drag == Ui::Drag::Surface ||
-                          following_ || (active_gesture_ != 0 && ImGui::IsAnyItemActive());
+                          following_ ||
+                          (active_gesture_ != Gesture::None && ImGui::IsAnyItemActive());
     if (dragging && document_.draft_scale() > 1) {
         stats_.restitched = stats_.draft = document_.update_draft(&dirty);
         if (!stats_.restitched) return;
@@ -556,7 +557,7 @@ void Editor::add_stitch_at_view_centre(const std::string& image) {
         error(e);
         return;
     }
-    active_gesture_ = 0;
+    active_gesture_ = Gesture::None;
     select(index);
     info("Added stitch '" + document_.project().stitches[static_cast<std::size_t>(index)].name +
          "'" + (hit ? "" : " (nothing under the view centre: placed facing the camera)"));
@@ -567,7 +568,7 @@ void Editor::delete_selected() {
     io::Project p = document_.project();
     const std::string name = p.stitches[static_cast<std::size_t>(selected_)].name;
     p.stitches.erase(p.stitches.begin() + selected_);
-    commit(std::move(p), 0);
+    commit(std::move(p), Gesture::None);
     select(std::min(selected_, static_cast<int>(document_.project().stitches.size()) - 1));
     info("Deleted stitch '" + name + "'");
 }
@@ -578,7 +579,7 @@ void Editor::duplicate_selected() {
     io::ProjectStitch s = p.stitches[static_cast<std::size_t>(selected_)];
     s.name = unique_stitch_name(p, s.name + " copy");
     p.stitches.insert(p.stitches.begin() + selected_ + 1, s);
-    commit(std::move(p), 0);
+    commit(std::move(p), Gesture::None);
     select(selected_ + 1);
 }
 
@@ -589,7 +590,7 @@ void Editor::move_selected(int by) {
     if (to < 0 || to >= static_cast<int>(p.stitches.size())) return;
     std::swap(p.stitches[static_cast<std::size_t>(selected_)],
               p.stitches[static_cast<std::size_t>(to)]);
-    commit(std::move(p), 0);
+    commit(std::move(p), Gesture::None);
     selected_ = to;
 }
 
@@ -601,7 +602,7 @@ void Editor::start_follow() {
     const float view_height = camera_.view_height();
     ui_->follow_fraction = std::clamp(box.size.y / std::max(view_height, 1e-6f), 0.02f, 2.0f);
     ui_->follow_pushed = false;
-    active_gesture_ = 0;
+    active_gesture_ = Gesture::None;
     update_follow();
     info(
         "Camera-follow: orbit, pan and zoom to aim the cube; click, C or Enter drops it, Esc "
@@ -618,14 +619,14 @@ void Editor::update_follow() {
     if (const auto hit = surface_at(view_centre())) next.center = hit->point;
     if (next == box) return;
     box = next;
-    if (active_gesture_ != 0xF0110Eu) ui_->follow_pushed = true;
-    commit(std::move(p), 0xF0110Eu);
+    if (active_gesture_ != Gesture::CameraFollow) ui_->follow_pushed = true;
+    commit(std::move(p), Gesture::CameraFollow);
 }
 
 void Editor::end_follow(bool keep) {
     if (!following_) return;
     following_ = false;
-    active_gesture_ = 0;
+    active_gesture_ = Gesture::None;
     if (!keep) {
         // Back to the state before the follow began: its undo step, if it made one, is undone.
         if (ui_->follow_pushed) document_.undo();
@@ -646,7 +647,7 @@ void Editor::frame() {
     ImGui::NewFrame();
     ui_->layout = compute_layout();
     if (!ImGui::IsAnyItemActive() && ui_->drag == Ui::Drag::None && !following_)
-        active_gesture_ = 0;
+        active_gesture_ = Gesture::None;
     stats_.restitched = false;
     stats_.stitch_ms = stats_.upload_ms = 0.0;
     // Autosave for crash recovery, between drags (not while one is changing the project).
@@ -862,7 +863,7 @@ void Editor::layers_panel() {
         if (ImGui::Checkbox("##visible", &visible)) {
             io::Project p = project;
             p.stitches[static_cast<std::size_t>(i)].visible = visible;
-            commit(std::move(p), 0);
+            commit(std::move(p), Gesture::None);
         }
         if (ImGui::IsItemHovered()) ImGui::SetTooltip(visible ? "Hide" : "Show");
         ImGui::SameLine();
@@ -900,11 +901,11 @@ void Editor::stitch_panel() {
     io::Project p = document_.project();
     io::ProjectStitch& s = p.stitches[static_cast<std::size_t>(selected_)];
     bool changed = false;
-    unsigned gesture = 0;
+    Gesture gesture = Gesture::None;
     auto track = [&](bool c) {
         if (c) {
             changed = true;
-            gesture = ImGui::GetItemID();
+            gesture = widget_gesture(ImGui::GetItemID());
         }
     };
     ImGui::PushItemWidth(-90.0f);
@@ -990,7 +991,7 @@ void Editor::stitch_panel() {
         if (remove >= 0) {
             s.maps.erase(s.maps.begin() + remove);
             changed = true;
-            gesture = 0;
+            gesture = Gesture::None;
         }
         ImGui::Separator();
         if (ImGui::Button("Add map...")) {
@@ -1011,7 +1012,7 @@ void Editor::stitch_panel() {
             if (ImGui::SmallButton("No mask")) {
                 s.mask.clear();
                 changed = true;
-                gesture = 0;
+                gesture = Gesture::None;
             }
             ImGui::TextDisabled("Mask");
             ImGui::SameLine(0, 6);
@@ -1386,10 +1387,10 @@ void Editor::viewport_window() {
             } else if (sel && ui_->hot != GizmoHandle::None) {
                 ui_->gizmo.emplace(gizmo_mode_, ui_->hot, sel->box, gv, mouse, keep_aspect);
                 ui_->drag = Ui::Drag::Gizmo;
-                active_gesture_ = 0;
+                active_gesture_ = Gesture::None;
             } else if (sel) {
                 ui_->drag = Ui::Drag::Surface;
-                active_gesture_ = 0;
+                active_gesture_ = Gesture::None;
             }
         }
         ui_->last_mouse = mouse;
@@ -1412,15 +1413,15 @@ void Editor::viewport_window() {
                     const Box next = ui_->gizmo->update(mouse);
                     if (next != sel->box) {
                         sel->box = next;
-                        commit(project, 0x617A0u);
+                        commit(project, Gesture::HandleDrag);
                     }
                 }
                 break;
             case Ui::Drag::Surface:
-                if (sel && (delta != glm::vec2(0.0f) || active_gesture_ == 0)) {
+                if (sel && (delta != glm::vec2(0.0f) || active_gesture_ == Gesture::None)) {
                     if (const auto hit = surface_at(mouse)) {
                         sel->box = place_on_surface(sel->box, *hit);
-                        commit(project, 0x5EAFu);
+                        commit(project, Gesture::SurfaceDrag);
                     }
                 }
                 break;

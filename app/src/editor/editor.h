@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "editor/actions.h"
 #include "editor/document.h"
 #include "editor/gizmo.h"
 #include "editor/view_options.h"
@@ -99,7 +100,9 @@ class Editor {
     void info(const std::string& text);
     void warn(const std::string& text);
     void error(const std::string& text);
-    void commit(io::Project next, unsigned gesture);
+    // Every edit of the project: a new undo step, or the current one amended when `gesture` goes
+    // on from the previous edit's.
+    void commit(io::Project next, Gesture gesture);
     // The viewport's centre, and the model's surface under a viewport pixel (y down).
     glm::vec2 view_centre() const;
     std::optional<SurfaceHit> surface_at(glm::vec2 viewport_px) const;
@@ -137,7 +140,7 @@ class Editor {
     int selected_ = -1;
     bool following_ = false;
     bool quit_confirmed_ = false;
-    unsigned active_gesture_ = 0;
+    Gesture active_gesture_ = Gesture::None;  // the last edit's, while its gesture goes on
     std::vector<LogEntry> log_;
     std::string status_;
     FrameStats stats_;
