@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -579,6 +580,54 @@ TEST_F(EditorWindow, dropped_files_open_or_become_stitches_and_bad_ones_are_repo
     EXPECT_TRUE(editor_->document().loaded());
     EXPECT_EQ(editor_->document().project().stitches.size(), n + 1);
     EXPECT_NE(editor_->status().find("broken.gltf"), std::string::npos);
+}
+
+// Clicks the menu bar's menu `menu`, then its item `item`, each found where the cursor hovers
+// its ImGui id (the menu bar's items live under "##menubar"; a menu's items in its popup).
+void click_menu_item(const std::function<void(glm::vec2)>& move, const std::function<void()>& click,
+                     const char* menu, const char* item) {
+    ImGuiWindow* bar = ImGui::FindWindowByName("##MainMenuBar");
+    ASSERT_NE(bar, nullptr);
+    const ImGuiID menu_id = ImHashStr(menu, 0, bar->GetID("##menubar"));
+    const float y = std::floor(bar->Pos.y + 0.5f * bar->MenuBarHeight());
+    bool found = false;
+    for (float x = 2.0f; x < 400.0f && !found; x += 4.0f) {
+        move(glm::vec2(x, y));
+        found = GImGui->HoveredId == menu_id;
+    }
+    ASSERT_TRUE(found) << "no menu " << menu;
+    click();
+    ImGuiWindow* popup = ImGui::FindWindowByName("##Menu_00");
+    ASSERT_TRUE(popup && popup->Active);
+    const ImGuiID item_id = ImHashStr(item, 0, popup->ID);
+    found = false;
+    for (float dy = 2.0f; dy < popup->Size.y && !found; dy += 3.0f) {
+        move(glm::vec2(std::floor(popup->Pos.x + 30.0f), std::floor(popup->Pos.y + dy)));
+        found = GImGui->HoveredId == item_id;
+    }
+    ASSERT_TRUE(found) << "no item " << item << " in " << menu;
+    click();
+}
+
+// Edit > Undo of the stitch just added (and so selected): the selection may not point past the
+// stack in the frames that follow (the Stitch panel read the stitch after the last one).
+TEST_F(EditorWindow, undo_from_the_edit_menu_keeps_the_selection_in_the_stack) {
+    open_sample();
+    const std::size_t n = editor_->document().project().stitches.size();
+    editor_->drop_files({kSample + "/details/orientation_F.png"});
+    frame();
+    ASSERT_EQ(editor_->document().project().stitches.size(), n + 1);
+    ASSERT_EQ(editor_->selected(), static_cast<int>(n));
+    click_menu_item([this](glm::vec2 p) { move(p); },
+                    [this] {
+                        press(ImGuiMouseButton_Left);
+                        release(ImGuiMouseButton_Left);
+                    },
+                    "Edit", "Undo");
+    EXPECT_EQ(editor_->document().project().stitches.size(), n);
+    EXPECT_LT(editor_->selected(), static_cast<int>(n));
+    frame();
+    EXPECT_LT(editor_->selected(), static_cast<int>(n));
 }
 
 TEST_F(EditorWindow, quitting_with_unsaved_changes_asks_first) {

@@ -330,6 +330,11 @@ void Editor::select(int stitch) {
     if (ui_->texture_auto) ui_->texture_image = -1;
 }
 
+void Editor::clamp_selection() {
+    if (selected_ >= static_cast<int>(document_.loaded() ? document_.project().stitches.size() : 0))
+        selected_ = -1;
+}
+
 std::string Editor::window_title() const {
     std::string t = document_.title();
     if (document_.modified()) t += " *";
@@ -658,8 +663,7 @@ void Editor::frame() {
         const std::string e = document_.autosave();
         if (!e.empty()) warn("Autosave failed: " + e);
     }
-    if (selected_ >= static_cast<int>(document_.loaded() ? document_.project().stitches.size() : 0))
-        selected_ = -1;
+    clamp_selection();
 
     menu_bar();
     layers_panel();
@@ -758,8 +762,15 @@ void Editor::menu_bar() {
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
-        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, document_.can_undo())) document_.undo();
-        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, document_.can_redo())) document_.redo();
+        // The panels after the menu bar draw the selected stitch in this same frame.
+        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, document_.can_undo())) {
+            document_.undo();
+            clamp_selection();
+        }
+        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, document_.can_redo())) {
+            document_.redo();
+            clamp_selection();
+        }
         ImGui::Separator();
         if (ImGui::MenuItem("Add stitch from image...", "Ctrl+I", false, loaded))
             ui_->browser.open(FileBrowser::Purpose::AddImage, document_.project().directory);

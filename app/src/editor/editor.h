@@ -128,6 +128,8 @@ class Editor {
     void delete_selected();
     void duplicate_selected();
     void move_selected(int by);
+    // Keeps the selection within the stack after an edit that may have shortened it.
+    void clamp_selection();
     int detail_texture(const io::ProjectStitch& stitch);
 
     Document document_;
