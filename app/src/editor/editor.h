@@ -1,11 +1,12 @@
-// texstitch editor: the window's contents. Menu bar, the layers and stitch panels on the left,
-// the 3D viewport in the middle (model, texture cubes, gizmo, navigation, surface drag and
-// camera-follow), the texture view, warnings and log on the right, and a status bar.
+// texstitch editor: the window's contents. The Editor owns the document, the renderer, the
+// camera and the panels' state; each frame it draws the panels (free functions, one file each:
+// panels/panels.h), commits what they changed into the document, runs the commands they and the
+// shortcuts ask for (editor/actions.h), then draws the viewport: the model and the texture cubes.
 //
 // The Editor draws into whatever GL context is current and reads its input from Dear ImGui's IO:
-// the GLFW host (main.cpp) fills it from the window, the offscreen tests fill it by hand, so the
-// tests drive exactly the code the artist's clicks do. Keys follow GLFW's codes (letters are
-// their upper-case ASCII), which is what ImGui's GLFW backend feeds in.
+// the GLFW host (host_glfw.cpp) fills it from the window, the offscreen tests fill it by hand, so
+// the tests drive exactly the code the artist's clicks do. Keys follow GLFW's codes
+// (editor/keys.h), which is what ImGui's GLFW backend feeds in.
 #pragma once
 
 #include <memory>
@@ -16,27 +17,13 @@
 #include "editor/actions.h"
 #include "editor/document.h"
 #include "editor/gizmo.h"
+#include "editor/panels/panels.h"
 #include "editor/view_options.h"
 #include "texstitch/engine/renderer.h"
 
 struct ImGuiIO;
 
 namespace texstitch::editor {
-
-struct LogEntry {
-    enum class Level { Info, Warning, Error };
-    Level level = Level::Info;
-    std::string text;
-};
-
-// Timings of the latest frame, in milliseconds.
-struct FrameStats {
-    double frame_ms = 0.0;   // the whole frame: UI, stitch, upload and GL drawing (with glFinish)
-    double stitch_ms = 0.0;  // the incremental re-stitch, when one ran
-    double upload_ms = 0.0;  // texel conversion and glTexSubImage2D of the changed rects
-    bool restitched = false;
-    bool draft = false;  // the re-stitch was the reduced-resolution draft of a drag
-};
 
 class Editor {
   public:
@@ -72,7 +59,7 @@ class Editor {
     // State, for the host, the tests and the benchmarks.
     Document& document() { return document_; }
     engine::OrbitCamera& camera() { return camera_; }
-    engine::ViewSettings& view_settings() { return view_; }
+    engine::ViewSettings& view_settings() { return view_.render; }
     // Crash recovery (Document::autosave): every kAutosaveSeconds of frames with unsaved
     // changes the project goes to a recovery file; opening a file that has one offers it back
     // in a modal, which these answer too.
@@ -91,7 +78,7 @@ class Editor {
     GizmoView gizmo_view() const;
     const FrameStats& stats() const { return stats_; }
     const std::vector<LogEntry>& log() const { return log_; }
-    const std::string& status() const { return status_; }
+    const std::string& status() const { return status_.text; }
     // Fits the camera to the model (the F key).
     void frame_model();
 
@@ -100,20 +87,16 @@ class Editor {
     void info(const std::string& text);
     void warn(const std::string& text);
     void error(const std::string& text);
-    // Every edit of the project: a new undo step, or the current one amended when `gesture` goes
-    // on from the previous edit's.
+    // The one door of every edit into the document: a new undo step, or the current one amended
+    // when `gesture` goes on from the previous edit's.
     void commit(io::Project next, Gesture gesture);
+    void commit_stitch(int index, io::ProjectStitch stitch, Gesture gesture);
+    void commit_box(int index, const Box& box, Gesture gesture);
+    void run(Command command);
     // The viewport's centre, and the model's surface under a viewport pixel (y down).
     glm::vec2 view_centre() const;
     std::optional<SurfaceHit> surface_at(glm::vec2 viewport_px) const;
-    void menu_bar();
-    void layers_panel();
-    void stitch_panel();
-    void texture_panel();
-    void warnings_panel();
-    void log_panel();
-    void status_bar();
-    void viewport_window();
+    void panels();
     void modals();
     void shortcuts();
     void update_follow();
@@ -122,6 +105,8 @@ class Editor {
     void add_stitch_at_view_centre(const std::string& image);
     void upload_preview();
     void refresh_highlight();
+    void draw_texture_view();
+    void draw_viewport();
     void do_open(const std::string& path);
     void do_save(const std::string& path);
     void do_export(const std::string& folder, bool allow_source_dir);
@@ -130,13 +115,15 @@ class Editor {
     void move_selected(int by);
     // Keeps the selection within the stack after an edit that may have shortened it.
     void clamp_selection();
+    // The selected stitch of the current project, or nullptr; valid until the next edit.
+    const io::ProjectStitch* selected_stitch() const;
     int detail_texture(const io::ProjectStitch& stitch);
 
     Document document_;
     std::unique_ptr<engine::Renderer> renderer_;
     std::unique_ptr<Ui> ui_;
     engine::OrbitCamera camera_;
-    engine::ViewSettings view_;
+    ViewOptions view_;
     engine::Viewport viewport_;
     GizmoMode gizmo_mode_ = GizmoMode::Translate;
     int selected_ = -1;
@@ -144,7 +131,7 @@ class Editor {
     bool quit_confirmed_ = false;
     Gesture active_gesture_ = Gesture::None;  // the last edit's, while its gesture goes on
     std::vector<LogEntry> log_;
-    std::string status_;
+    LogEntry status_;  // the latest message
     FrameStats stats_;
 };
 
