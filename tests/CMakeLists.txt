@@ -56,7 +56,8 @@ if(OSMESA_LIBRARY)
   add_executable(test_engine engine/test_viewport.cpp)
   target_compile_definitions(test_engine PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}"
                                                  TEXSTITCH_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-  target_link_libraries(test_engine PRIVATE texstitch_offscreen texstitch_test_support texstitch::engine texstitch_bake GTest::gtest_main texstitch_warnings)
+  # The engine's layer and below only (engine, io, stitch): no app code.
+  target_link_libraries(test_engine PRIVATE texstitch_offscreen texstitch_test_support texstitch::engine texstitch::io texstitch::stitch GTest::gtest_main texstitch_warnings)
   gtest_discover_tests(test_engine PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60)
 
   # The whole editor window (ImGui included) with synthesized input, drawn by OSMesa.

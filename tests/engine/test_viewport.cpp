@@ -8,10 +8,6 @@
 #include <GL/glext.h>
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
-#include "bake.h"
-#include "layers.h"
 #include "support/image_compare.h"
 #include "support/osmesa_context.h"
 #include "support/scenes.h"
@@ -85,16 +81,9 @@ TEST(engine_viewport, preview_texture_equals_the_stitch_output) {
     REQUIRE_GL(ctx);
     io::Project project;
     ASSERT_EQ(io::load_project(kSample + "/tattoo.json", &project, nullptr), "");
-    const std::string out = kOutput + "/baked-sample";
-    std::filesystem::remove_all(out);
-    app::BakeResult baked;
-    app::BakeOptions options;
-    options.out_dir = out;
-    app::ExitCode code;
-    ASSERT_EQ(app::bake(project, options, &baked, &code), "");
-    ASSERT_EQ(baked.outputs.size(), 1u);
-    // The stitched texels, exactly as the stitch module produced them (before JPEG encoding).
-    io::Model& model = baked.model;
+    io::Model model;
+    ASSERT_EQ(io::load_model(io::resolve_path(project, project.model), &model), "");
+    // The sample's stitches, stitched by the stitch module (each its detail as colour).
     std::vector<Image> images = load_images(model);
     Stitcher stitcher(model.scene);
     std::vector<DetailPyramid> details(project.stitches.size());
@@ -260,31 +249,36 @@ TEST(engine_viewport, scar_material_on_the_water_bottle_shows_its_relief) {
     const std::string assets = TEXSTITCH_ASSETS_DIR;
     io::Model model;
     ASSERT_EQ(io::load_model(assets + "/WaterBottle/glTF/WaterBottle.gltf", &model), "");
-    io::Project project;
-    project.directory = assets + "/details";
-    project.model = assets + "/WaterBottle/glTF/WaterBottle.gltf";
-    io::ProjectStitch scar;
-    scar.name = "scar";
-    scar.detail = "scar_normal.png";
-    scar.options.target = Channel::Normal;
-    scar.mask = "scar_height.png";
-    scar.box.center = {0.0f, 0.0f, 0.06f};
-    scar.box.rotation = glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 0, 1));
-    scar.box.size = {0.025f, 0.1f, 0.05f};
-    io::ProjectMap rough;
-    rough.kind = MapKind::Roughness;
-    rough.image = "scar_height.png";
-    rough.blend = BlendMode::Max;
-    scar.maps.push_back(rough);
-    project.stitches.push_back(scar);
-    app::DetailCache cache;
-    const app::CollectedLayers layers = app::collect_layers(project, model.scene, cache);
-    ASSERT_TRUE(layers.errors.empty()) << layers.errors.begin()->second;
-    ASSERT_EQ(layers.layers.size(), 2u);
+    // The scar material's layers as a project's stitch with a roughness map makes them
+    // (docs/detail-maps.md): its normal map into the normal texture, then its height map as
+    // roughness with Max, both shaped by the height map as the stitch's mask.
+    Box box;
+    box.center = {0.0f, 0.0f, 0.06f};
+    box.rotation = glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 0, 1));
+    box.size = {0.025f, 0.1f, 0.05f};
+    Image normals, height;
+    io::ImageFileInfo info;
+    ASSERT_EQ(io::read_image(assets + "/details/scar_normal.png", &normals, &info), "");
+    ASSERT_EQ(io::read_image(assets + "/details/scar_height.png", &height, &info), "");
+    StitchOptions normal_options;
+    normal_options.target = Channel::Normal;
+    StitchOptions rough_options;
+    rough_options.source = MapKind::Roughness;
+    rough_options.target = default_channel(MapKind::Roughness);
+    rough_options.blend = BlendMode::Max;
+    DetailPyramid normal_detail, rough_detail;
+    DetailPrepare how = detail_prepare_for(normal_options);
+    how.mask = &height;
+    ASSERT_EQ(prepare_detail(normals, how, &normal_detail), "");
+    how = detail_prepare_for(rough_options);
+    how.mask = &height;
+    ASSERT_EQ(prepare_detail(height, how, &rough_detail), "");
+    const std::vector<StitchLayer> layers = {{&normal_detail, box, normal_options},
+                                             {&rough_detail, box, rough_options}};
     std::vector<Image> images = load_images(model);
     const std::vector<Image> sources = images;
     Stitcher stitcher(model.scene);
-    const StackReport report = stitcher.apply(images, layers.layers);
+    const StackReport report = stitcher.apply(images, layers);
     ASSERT_EQ(report.changed_images.size(), 2u);  // the normal map and the packed ORM texture
 
     engine::Renderer renderer;
@@ -292,7 +286,7 @@ TEST(engine_viewport, scar_material_on_the_water_bottle_shows_its_relief) {
     renderer.set_scene(model.scene, sources);
     engine::OrbitCamera camera;
     camera.aspect = static_cast<float>(kWidth) / static_cast<float>(kHeight);
-    camera.target = scar.box.center - glm::vec3(0.0f, 0.0f, 0.006f);
+    camera.target = box.center - glm::vec3(0.0f, 0.0f, 0.006f);
     camera.distance = 0.16f;
     camera.pitch = 0.0f;
     camera.yaw = 0.0f;
@@ -307,7 +301,7 @@ TEST(engine_viewport, scar_material_on_the_water_bottle_shows_its_relief) {
 
     // Where the render changed: inside the box's outline on screen, and there a lot.
     const glm::mat4 vp = camera.projection() * camera.view();
-    const glm::mat3 to_box = glm::mat3_cast(glm::inverse(scar.box.rotation));
+    const glm::mat3 to_box = glm::mat3_cast(glm::inverse(box.rotation));
     std::size_t inside_changed = 0, outside_changed = 0;
     for (int y = 0; y < kHeight; ++y) {
         for (int x = 0; x < kWidth; ++x) {
@@ -319,12 +313,12 @@ TEST(engine_viewport, scar_material_on_the_water_bottle_shows_its_relief) {
             // The pixel's ray at the box's depth, in box space (rows run down the image).
             const glm::vec2 ndc((x + 0.5f) / kWidth * 2.0f - 1.0f,
                                 1.0f - (y + 0.5f) / kHeight * 2.0f);
-            const glm::vec4 clip_centre = vp * glm::vec4(scar.box.center, 1.0f);
+            const glm::vec4 clip_centre = vp * glm::vec4(box.center, 1.0f);
             const glm::vec4 world =
                 glm::inverse(vp) * glm::vec4(ndc, clip_centre.z / clip_centre.w, 1.0f);
-            const glm::vec3 local = to_box * (glm::vec3(world) / world.w - scar.box.center);
-            const bool inside = std::fabs(local.x) <= 0.5f * scar.box.size.x * 1.1f &&
-                                std::fabs(local.y) <= 0.5f * scar.box.size.y * 1.1f;
+            const glm::vec3 local = to_box * (glm::vec3(world) / world.w - box.center);
+            const bool inside = std::fabs(local.x) <= 0.5f * box.size.x * 1.1f &&
+                                std::fabs(local.y) <= 0.5f * box.size.y * 1.1f;
             (inside ? inside_changed : outside_changed) += 1;
         }
     }
