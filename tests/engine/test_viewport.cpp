@@ -1,5 +1,6 @@
 // The engine, drawing into an OSMesa context through the same code path as the editor.
-// Screenshots are compared with baselines in tests/baselines/: at most 0.1 % of the pixels may
+// Screenshots are compared with baselines in tests/baselines/, each named after its test
+// (SUITE.TEST[.VARIANT].png, as ctest lists the test): at most 0.1 % of the pixels may
 // differ by more than 5/255 (filament's tolerance), since llvmpipe's rasterisation is exact but
 // a future Mesa may round differently at triangle edges. Baselines are refreshed only after a
 // person has looked at the new image (written to build/tests/screenshots/ on failure).
@@ -47,6 +48,22 @@ engine::OrbitCamera framed(const engine::Renderer& r, float yaw) {
     return camera;
 }
 
+// The running test's baseline name: "engine_viewport.TEST", and ".VARIANT" for a test with more
+// than one picture.
+std::string baseline_name(const std::string& variant = "") {
+    const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(t->test_suite_name()) + "." + t->name();
+    return variant.empty() ? name : name + "." + variant;
+}
+
+// The screenshot matches the running test's baseline within the tolerance above.
+void expect_matches_baseline(const Image& shot, const std::string& variant = "") {
+    const std::string name = baseline_name(variant);
+    const test::CompareResult r = test::compare_with_baseline(
+        shot, kBaselines + "/" + name + ".png", kOutput, name, 5, 0.001);
+    EXPECT_TRUE(r.ok) << r.message;
+}
+
 #define REQUIRE_GL(ctx)                             \
     if (!(ctx).ok()) GTEST_SKIP() << (ctx).error(); \
     do {                                            \
@@ -65,11 +82,7 @@ TEST(engine_viewport, sample_model_matches_its_baseline_lit_and_unlit) {
         view.lit = lit;
         renderer.draw(framed(renderer, 0.0f), kWidth, kHeight, view);
         ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-        const Image shot = engine::read_framebuffer(kWidth, kHeight);
-        const std::string name = lit ? "viewport_cesium_man_lit" : "viewport_cesium_man_unlit";
-        const test::CompareResult r = test::compare_with_baseline(
-            shot, kBaselines + "/" + name + ".png", kOutput, name, 5, 0.001);
-        EXPECT_TRUE(r.ok) << r.message;
+        expect_matches_baseline(engine::read_framebuffer(kWidth, kHeight), lit ? "lit" : "unlit");
     }
 }
 
@@ -117,11 +130,7 @@ TEST(engine_viewport, preview_texture_equals_the_stitch_output) {
               engine::to_display_rgba8(stitched, Rect{0, 0, stitched.width, stitched.height}));
 
     renderer.draw(framed(renderer, 3.14159265f), kWidth, kHeight, engine::ViewSettings{});
-    const Image shot = engine::read_framebuffer(kWidth, kHeight);
-    const test::CompareResult r =
-        test::compare_with_baseline(shot, kBaselines + "/viewport_cesium_man_stitched_back.png",
-                                    kOutput, "viewport_cesium_man_stitched_back", 5, 0.001);
-    EXPECT_TRUE(r.ok) << r.message;
+    expect_matches_baseline(engine::read_framebuffer(kWidth, kHeight));
 }
 
 // Normal maps under the viewport's lighting, analytically: a unit quad facing the camera, white,
@@ -324,10 +333,7 @@ TEST(engine_viewport, scar_material_on_the_water_bottle_shows_its_relief) {
     }
     EXPECT_GT(inside_changed, 500u);
     EXPECT_EQ(outside_changed, 0u);
-    const test::CompareResult r =
-        test::compare_with_baseline(shot, kBaselines + "/viewport_water_bottle_scar_lit.png",
-                                    kOutput, "viewport_water_bottle_scar_lit", 5, 0.001);
-    EXPECT_TRUE(r.ok) << r.message;
+    expect_matches_baseline(shot);
 }
 
 }  // namespace
