@@ -116,6 +116,140 @@ std::vector<std::uint8_t> pack_glb(const json& doc, const std::vector<std::uint8
     return out;
 }
 
+// The folders of a copy, and the files carried into the copy's folder so far.
+struct CopyFolders {
+    fs::path src_dir;  // the source model's folder, absolute
+    fs::path out_dir;  // the copy's folder, absolute
+    std::set<std::string> written;
+};
+
+// Carries the file that `entry`'s uri names (an image or a buffer) from the source's folder into
+// the copy's, atomically, under the same relative uri; a uri that leaves the source's folder is
+// carried under its file name and `entry`'s uri rewritten to it. data: uris, entries without a
+// uri, files already carried and files that already are the destination are left alone. Returns
+// "" or a one-line error naming the file.
+std::string carry_file(json& entry, CopyFolders* folders) {
+    if (!entry.contains("uri") || !entry["uri"].is_string()) return {};
+    const std::string uri = entry["uri"].get<std::string>();
+    if (uri.rfind("data:", 0) == 0) return {};
+    const std::string decoded = uri_decode(uri);
+    fs::path rel = fs::path(decoded).lexically_normal();
+    bool inside = rel.is_relative() && !rel.empty() && *rel.begin() != "..";
+    if (!inside) {
+        rel = rel.filename();
+        entry["uri"] = to_uri(rel.string());
+    }
+    const fs::path from = (folders->src_dir / decoded).lexically_normal();
+    const fs::path to = (folders->out_dir / rel).lexically_normal();
+    if (folders->written.count(to.string()) || same_file(from.string(), to.string())) return {};
+    std::vector<std::uint8_t> bytes;
+    std::string e = read_file(from.string(), &bytes);
+    if (!e.empty()) return e;
+    std::error_code ec;
+    fs::create_directories(to.parent_path(), ec);
+    e = write_file_atomic(to.string(), bytes);
+    if (!e.empty()) return e;
+    folders->written.insert(to.string());
+    return {};
+}
+
+// Appends the encoded image in `file` to the GLB binary chunk *bin (4-byte aligned, behind a new
+// buffer view on buffer 0) and points `image` at that view, keeping or setting its mimeType.
+// Returns "" or the file's read error.
+std::string append_image_to_bin(const std::string& file, json* doc, json& image,
+                                std::vector<std::uint8_t>* bin) {
+    std::vector<std::uint8_t> bytes;
+    std::string err = read_file(file, &bytes);
+    if (!err.empty()) return err;
+    while (bin->size() % 4) bin->push_back(0);
+    if (!doc->contains("bufferViews")) (*doc)["bufferViews"] = json::array();
+    json view = {{"buffer", 0}, {"byteOffset", bin->size()}, {"byteLength", bytes.size()}};
+    bin->insert(bin->end(), bytes.begin(), bytes.end());
+    (*doc)["bufferViews"].push_back(view);
+    image.erase("uri");
+    image["bufferView"] = (*doc)["bufferViews"].size() - 1;
+    if (!image.contains("mimeType")) {
+        const std::string e = lower_extension(file);
+        image["mimeType"] = e == ".png" ? "image/png" : "image/jpeg";
+    }
+    return {};
+}
+
+// Points `image` at the file `file` by a uri relative to the copy's folder `out_dir`, dropping
+// its buffer view or data: uri. A file outside that folder is first copied into it (the copy
+// stays self-contained). Returns "" or a one-line error naming the file.
+std::string reference_image_file(const std::string& file, const fs::path& out_dir, json& image) {
+    image.erase("bufferView");
+    if (image.contains("uri") && image["uri"].is_string() &&
+        image["uri"].get<std::string>().rfind("data:", 0) == 0)
+        image.erase("uri");
+    const fs::path rel = fs::path(file).lexically_relative(out_dir);
+    const bool near = !rel.empty() && *rel.begin() != "..";
+    image["uri"] = to_uri(near ? rel.string() : fs::absolute(file).string());
+    if (!near) {
+        const fs::path to = out_dir / fs::path(file).filename();
+        std::vector<std::uint8_t> bytes;
+        std::string err = read_file(file, &bytes);
+        if (!err.empty()) return err;
+        err = write_file_atomic(to.string(), bytes);
+        if (!err.empty()) return err;
+        image["uri"] = to_uri(to.filename().string());
+    }
+    return {};
+}
+
+// Points each image of `stitched` at its new file: appended to *bin when `append` (a GLB copy of
+// a GLB with a binary chunk), else by a uri (reference_image_file). Returns "" or an error for an
+// image the source does not have, or a file that cannot be read or copied.
+std::string point_to_stitched(const std::string& source, const std::map<int, std::string>& stitched,
+                              bool append, const fs::path& out_dir, json* doc,
+                              std::vector<std::uint8_t>* bin) {
+    json& images = (*doc)["images"];
+    if (!stitched.empty() && !images.is_array())
+        return file_name(source) + ": has no images to replace";
+    for (const auto& [index, file] : stitched) {
+        if (index < 0 || index >= static_cast<int>(images.size()))
+            return file_name(source) + ": has no image " + std::to_string(index);
+        json& image = images[static_cast<std::size_t>(index)];
+        const std::string err = append ? append_image_to_bin(file, doc, image, bin)
+                                       : reference_image_file(file, out_dir, image);
+        if (!err.empty()) return err;
+    }
+    return {};
+}
+
+// The buffers of the copy: a GLB source's binary chunk (buffer 0 without a uri) either stays the
+// chunk, its byteLength grown to *bin's size when images were appended, or (a .gltf copy) is
+// written as OUT.bin, exactly byteLength bytes; every other buffer's file is carried
+// (carry_file). Returns "" or a one-line error naming the file.
+std::string carry_buffers(const GltfFile& src, const std::string& out, bool to_glb, bool append,
+                          const std::vector<std::uint8_t>& bin, CopyFolders* folders, json* doc) {
+    json& buffers = (*doc)["buffers"];
+    for (std::size_t b = 0; buffers.is_array() && b < buffers.size(); ++b) {
+        json& buffer = buffers[b];
+        const bool is_bin = src.glb && b == 0 && !buffer.contains("uri");
+        if (!is_bin) {
+            std::string err = carry_file(buffer, folders);
+            if (!err.empty()) return err;
+            continue;
+        }
+        if (append) {
+            buffer["byteLength"] = bin.size();
+        } else if (!to_glb) {
+            // The chunk may be padded past the buffer's length; the file is exactly it.
+            const std::string bin_name = fs::path(out).stem().string() + ".bin";
+            std::vector<std::uint8_t> exact = bin;
+            if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
+                buffer["byteLength"].get<std::uint64_t>() <= exact.size())
+                exact.resize(buffer["byteLength"].get<std::size_t>());
+            std::string err = write_file_atomic((folders->out_dir / bin_name).string(), exact);
+            if (!err.empty()) return err;
+            buffer["uri"] = to_uri(bin_name);
+        }
+    }
+    return {};
+}
+
 }  // namespace
 
 std::string write_gltf_copy(const std::string& source, const std::string& out,
@@ -129,110 +263,21 @@ std::string write_gltf_copy(const std::string& source, const std::string& out,
     if (same_file(source, out)) return out + ": would overwrite the source model";
     const bool to_glb = ext == ".glb";
     json doc = src.doc;
-    const fs::path src_dir = fs::absolute(source).parent_path();
-    const fs::path out_dir = fs::absolute(out).parent_path();
+    CopyFolders folders{fs::absolute(source).parent_path(), fs::absolute(out).parent_path(), {}};
     std::error_code ec;
-    fs::create_directories(out_dir, ec);
+    fs::create_directories(folders.out_dir, ec);
 
-    // Files the copy refers to, from the source's folder into the copy's.
-    std::set<std::string> written;
-    const auto carry = [&](json& entry) -> std::string {
-        if (!entry.contains("uri") || !entry["uri"].is_string()) return {};
-        const std::string uri = entry["uri"].get<std::string>();
-        if (uri.rfind("data:", 0) == 0) return {};
-        const std::string decoded = uri_decode(uri);
-        fs::path rel = fs::path(decoded).lexically_normal();
-        bool inside = rel.is_relative() && !rel.empty() && *rel.begin() != "..";
-        if (!inside) {
-            rel = rel.filename();
-            entry["uri"] = to_uri(rel.string());
-        }
-        const fs::path from = (src_dir / decoded).lexically_normal();
-        const fs::path to = (out_dir / rel).lexically_normal();
-        if (written.count(to.string()) || same_file(from.string(), to.string())) return {};
-        std::vector<std::uint8_t> bytes;
-        std::string e = read_file(from.string(), &bytes);
-        if (!e.empty()) return e;
-        fs::create_directories(to.parent_path(), ec);
-        e = write_file_atomic(to.string(), bytes);
-        if (!e.empty()) return e;
-        written.insert(to.string());
-        return {};
-    };
-
-    // Stitched images: a uri to the new file, or (GLB to GLB) a new view on the binary chunk.
     std::vector<std::uint8_t> bin = src.bin;
-    json& images = doc["images"];
-    if (!stitched.empty() && !images.is_array())
-        return file_name(source) + ": has no images to replace";
     const bool append = to_glb && src.glb && src.has_bin;
-    for (const auto& [index, file] : stitched) {
-        if (index < 0 || index >= static_cast<int>(images.size()))
-            return file_name(source) + ": has no image " + std::to_string(index);
-        json& image = images[static_cast<std::size_t>(index)];
-        if (append) {
-            std::vector<std::uint8_t> bytes;
-            err = read_file(file, &bytes);
-            if (!err.empty()) return err;
-            while (bin.size() % 4) bin.push_back(0);
-            if (!doc.contains("bufferViews")) doc["bufferViews"] = json::array();
-            json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes.size()}};
-            bin.insert(bin.end(), bytes.begin(), bytes.end());
-            doc["bufferViews"].push_back(view);
-            image.erase("uri");
-            image["bufferView"] = doc["bufferViews"].size() - 1;
-            if (!image.contains("mimeType")) {
-                const std::string e = lower_extension(file);
-                image["mimeType"] = e == ".png" ? "image/png" : "image/jpeg";
-            }
-        } else {
-            image.erase("bufferView");
-            if (image.contains("uri") && image["uri"].is_string() &&
-                image["uri"].get<std::string>().rfind("data:", 0) == 0)
-                image.erase("uri");
-            const fs::path rel = fs::path(file).lexically_relative(out_dir);
-            const bool near = !rel.empty() && *rel.begin() != "..";
-            image["uri"] = to_uri(near ? rel.string() : fs::absolute(file).string());
-            if (!near) {
-                // Keep the copy self-contained: the texture goes beside it.
-                const fs::path to = out_dir / fs::path(file).filename();
-                std::vector<std::uint8_t> bytes;
-                err = read_file(file, &bytes);
-                if (!err.empty()) return err;
-                err = write_file_atomic(to.string(), bytes);
-                if (!err.empty()) return err;
-                image["uri"] = to_uri(to.filename().string());
-            }
-        }
-    }
-    // Images left alone and buffers with files of their own.
+    err = point_to_stitched(source, stitched, append, folders.out_dir, &doc, &bin);
+    if (!err.empty()) return err;
+    json& images = doc["images"];
     for (std::size_t i = 0; images.is_array() && i < images.size(); ++i) {
         if (stitched.count(static_cast<int>(i))) continue;
-        if (!(err = carry(images[i])).empty()) return err;
+        if (!(err = carry_file(images[i], &folders)).empty()) return err;
     }
-    json& buffers = doc["buffers"];
-    for (std::size_t b = 0; buffers.is_array() && b < buffers.size(); ++b) {
-        json& buffer = buffers[b];
-        const bool is_bin = src.glb && b == 0 && !buffer.contains("uri");
-        if (is_bin) {
-            if (append) {
-                buffer["byteLength"] = bin.size();
-            } else if (!to_glb) {
-                // A GLB's binary chunk, written out as OUT.bin for a .gltf copy.
-                // The chunk may be padded past the buffer's length; the file is exactly it.
-                const std::string bin_name = fs::path(out).stem().string() + ".bin";
-                std::vector<std::uint8_t> exact = bin;
-                if (buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned() &&
-                    buffer["byteLength"].get<std::uint64_t>() <= exact.size())
-                    exact.resize(buffer["byteLength"].get<std::size_t>());
-                err = write_file_atomic((out_dir / bin_name).string(), exact);
-                if (!err.empty()) return err;
-                buffer["uri"] = to_uri(bin_name);
-            }
-            continue;
-        }
-        if (!(err = carry(buffer)).empty()) return err;
-    }
+    err = carry_buffers(src, out, to_glb, append, bin, &folders, &doc);
+    if (!err.empty()) return err;
     if (doc.contains("images") && doc["images"].is_null()) doc.erase("images");
     if (doc.contains("buffers") && doc["buffers"].is_null()) doc.erase("buffers");
 
