@@ -28,6 +28,16 @@ struct Parser {
         return name + ": " + field + " " + what;
     }
 
+    // A warning for each field of `object` that is not in `known`, named `prefix` + the field.
+    void warn_unknown(const json& object, const std::string& prefix,
+                      const std::set<std::string>& known) const {
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            if (!known.count(it.key()))
+                warnings->push_back(name + ": " + prefix + it.key() +
+                                    " is not a field texstitch knows; ignored");
+        }
+    }
+
     std::string numbers(const json& v, const std::string& field, std::size_t n, float* out) const {
         if (!v.is_array() || v.size() != n)
             return fail(field, "must be an array of " + std::to_string(n) + " numbers");
@@ -74,11 +84,7 @@ struct Parser {
         if (!m.is_object()) return fail(at, "must be an object");
         static const std::set<std::string> known = {"kind",  "image",    "opacity",
                                                     "blend", "strength", "normalConvention"};
-        for (auto it = m.begin(); it != m.end(); ++it) {
-            if (!known.count(it.key()))
-                warnings->push_back(name + ": " + at + "." + it.key() +
-                                    " is not a field texstitch knows; ignored");
-        }
+        warn_unknown(m, at + ".", known);
         std::string e, k;
         if (!m.contains("kind")) return fail(at, "has no 'kind'");
         if (!(e = string(m["kind"], at + ".kind", &k)).empty()) return e;
@@ -118,11 +124,7 @@ struct Parser {
             "size",      "opacity",          "facing",  "occlusion", "blend",
             "angleFade", "depthFade",        "padding", "visible",   "kind",
             "strength",  "normalConvention", "maps",    "mask"};
-        for (auto it = s.begin(); it != s.end(); ++it) {
-            if (!known.count(it.key()))
-                warnings->push_back(name + ": " + at + "." + it.key() +
-                                    " is not a field texstitch knows; ignored");
-        }
+        warn_unknown(s, at + ".", known);
         std::string e;
         out->name = "stitch " + std::to_string(index + 1);
         if (s.contains("name") && !(e = string(s["name"], at + ".name", &out->name)).empty())
@@ -264,12 +266,7 @@ std::string parse_project(const std::string& text, const std::string& name,
             project.stitches.push_back(std::move(s));
         }
     }
-    for (auto it = doc.begin(); it != doc.end(); ++it) {
-        if (it.key() != "version" && it.key() != "model" && it.key() != "stitches") {
-            warnings->push_back(name + ": " + it.key() +
-                                " is not a field texstitch knows; ignored");
-        }
-    }
+    p.warn_unknown(doc, "", {"version", "model", "stitches"});
     *out = std::move(project);
     return {};
 }
