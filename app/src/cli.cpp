@@ -171,7 +171,7 @@ int run_bake_command(const std::vector<std::string>& args) {
             single.maps.push_back(m);
         } else if (a == "--mask") {
             std::string mask;
-            if (!value(&mask)) return usage_error("--mask needs an image file");
+            if (!value(&mask) || mask.empty()) return usage_error("--mask needs an image file");
             single.mask = fs::absolute(mask).lexically_normal().string();
         } else if (a == "--center") {
             float f[3];

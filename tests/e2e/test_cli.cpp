@@ -81,6 +81,20 @@ TEST(cli, help_and_usage_errors) {
     EXPECT_NE(r.err.find("'size'"), std::string::npos) << r.err;
 }
 
+// An empty path is a missing one, not a crash: `--mask ""` once aborted on an exception from
+// std::filesystem::absolute.
+TEST(cli, an_empty_mask_path_is_a_usage_error) {
+    test::TempDir t;
+    const Result r = run("bake --model " + q(test::asset("Duck/Duck.glb")) + " --detail " +
+                             q(test::asset("details/orientation_F.png")) +
+                             " --center 0,0,0 --size 1,1,1 --mask '' -o " + q(t.file("out")),
+                         t);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--mask needs an image file"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(t.file("out")));
+}
+
 TEST(cli, bad_inputs_exit_3_with_one_line_naming_the_file) {
     test::TempDir t;
     t.write("broken.json", std::string("{ \"version\": 1, "));
@@ -346,8 +360,9 @@ TEST(cli, each_bad_input_names_its_file_exits_3_and_writes_nothing) {
 
 // An interrupted write leaves the previous file intact: bakes into a folder that already holds
 // an older result are killed (SIGKILL, no chance to clean up) at seven moments spread over the
-// bake, from before the first write to after the last, and an eighth runs to the end. Afterwards each texture under its final name is
-// either the old one or the complete new one, byte for byte, never a mix or a truncated file.
+// bake, from before the first write to after the last, and an eighth runs to the end. Afterwards
+// each texture under its final name is either the old one or the complete new one, byte for byte,
+// never a mix or a truncated file.
 TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     test::TempDir t;
     const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
