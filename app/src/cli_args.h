@@ -38,8 +38,9 @@ struct BakeArgs {
     BakeOptions options;
 };
 
-// Parses the arguments after "bake" into *out. Returns "" or a one-line usage error without the
-// "texstitch bake: " prefix. Stops at the first error, or at -h / --help (out->help).
+// Parses the arguments after "bake" into *out, which must be a default BakeArgs. Returns "" or a
+// one-line usage error without the "texstitch bake: " prefix. Stops at the first error, or at -h /
+// --help (out->help).
 std::string parse_bake_args(const std::vector<std::string>& args, BakeArgs* out);
 
 // `texstitch info MODEL [--json]`.
@@ -49,8 +50,9 @@ struct InfoArgs {
     std::string model;  // the last path given
 };
 
-// Parses the arguments after "info" into *out. Returns "" or a one-line usage error without the
-// "texstitch info: " prefix. Stops at the first error, or at -h / --help (out->help).
+// Parses the arguments after "info" into *out, which must be a default InfoArgs. Returns "" or a
+// one-line usage error without the "texstitch info: " prefix. Stops at the first error, or at -h /
+// --help (out->help).
 std::string parse_info_args(const std::vector<std::string>& args, InfoArgs* out);
 
 // The text of `texstitch --help`.

@@ -7,15 +7,12 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <thread>
-
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "support/temp_dir.h"
 #include "texstitch/io/files.h"
