@@ -17,8 +17,9 @@ target_link_libraries(texstitch_cpu_render PUBLIC texstitch::stitch PRIVATE texs
 add_executable(render_view tools/render_view.cpp)
 target_link_libraries(render_view PRIVATE texstitch_cpu_render texstitch::io texstitch_warnings)
 
-add_executable(test_io io/test_files.cpp io/test_image_io.cpp io/test_model.cpp io/test_gltf_loader.cpp io/test_obj_loader.cpp
-                       io/test_project.cpp io/test_gltf_writer.cpp)
+add_executable(test_io io/test_files.cpp io/test_image_io.cpp io/test_model.cpp
+                       io/test_gltf_loader.cpp io/test_obj_loader.cpp io/test_project.cpp
+                       io/test_gltf_writer.cpp)
 target_compile_definitions(test_io PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
 target_link_libraries(test_io PRIVATE texstitch_test_support texstitch::io nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_io PROPERTIES LABELS "io" DISCOVERY_TIMEOUT 60)

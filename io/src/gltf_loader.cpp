@@ -29,7 +29,7 @@ bool capture_image(tinygltf::Image* image, const int index, std::string*, std::s
                    const unsigned char* bytes, int size, void* user) {
     auto* capture = static_cast<ImageCapture*>(user);
     // tinygltf 2.7 hands an image in a buffer view over without checking that the view lies in
-    // its buffer; those bytes are copied after the load, bounds-checked (load_gltf).
+    // its buffer; those bytes are copied after the load, bounds-checked (read_image_view).
     if (image->bufferView < 0 && bytes && size > 0)
         capture->bytes[index].assign(bytes, bytes + size);
     image->as_is = true;
