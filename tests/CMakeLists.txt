@@ -10,6 +10,12 @@ add_executable(test_stitch stitch/test_projection.cpp stitch/test_stitch.cpp sti
 target_link_libraries(test_stitch PRIVATE texstitch_test_support texstitch::stitch GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_stitch PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+# The wrap projection's geometry (stitch/src internals, reached through a private include dir).
+add_executable(test_exponential_map stitch/test_exponential_map.cpp)
+target_include_directories(test_exponential_map PRIVATE ${CMAKE_SOURCE_DIR}/stitch/src)
+target_link_libraries(test_exponential_map PRIVATE texstitch::stitch GTest::gtest_main texstitch_warnings)
+gtest_discover_tests(test_exponential_map PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
 add_library(texstitch_cpu_render STATIC support/cpu_render.cpp)
 target_include_directories(texstitch_cpu_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(texstitch_cpu_render PUBLIC texstitch::stitch PRIVATE texstitch_warnings)
