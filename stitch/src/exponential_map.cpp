@@ -19,10 +19,6 @@ glm::dvec3 dvec(const glm::vec3& v) {
     return glm::dvec3(v);
 }
 
-bool finite(const glm::vec3& p) {
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 // Any unit vector perpendicular to unit n.
 glm::dvec3 perpendicular(const glm::dvec3& n) {
     const glm::dvec3 a = std::fabs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -95,14 +91,14 @@ std::vector<std::uint8_t> faces_meeting_box(const WeldedSurface& s, const BoxFra
     glm::vec3 lo, hi;
     box.world_bounds(&lo, &hi);
     for (std::size_t t = 0; t < s.triangle_count; ++t) {
+        // Non-finite corners leave face_min > face_max, which no box overlaps.
+        const glm::vec3 &tlo = s.face_min[t], &thi = s.face_max[t];
+        if (tlo.x > hi.x || thi.x < lo.x || tlo.y > hi.y || thi.y < lo.y || tlo.z > hi.z ||
+            thi.z < lo.z || tlo.x > thi.x)
+            continue;
         const glm::vec3& a = s.positions[s.corner_vertex[t * 3]];
         const glm::vec3& b = s.positions[s.corner_vertex[t * 3 + 1]];
         const glm::vec3& c = s.positions[s.corner_vertex[t * 3 + 2]];
-        if (!finite(a) || !finite(b) || !finite(c)) continue;
-        const glm::vec3 tlo = glm::min(a, glm::min(b, c)), thi = glm::max(a, glm::max(b, c));
-        if (tlo.x > hi.x || thi.x < lo.x || tlo.y > hi.y || thi.y < lo.y || tlo.z > hi.z ||
-            thi.z < lo.z)
-            continue;
         const glm::vec3 pa = box.box_from_world(a), pb = box.box_from_world(b),
                         pc = box.box_from_world(c);
         meets[t] = (box.contains(pa) && box.contains(pb) && box.contains(pc)) ||
@@ -520,14 +516,13 @@ SurfaceHit cast_ray(const WeldedSurface& surface, const glm::vec3& origin,
     const glm::dvec3 lo = glm::min(o, end), hi = glm::max(o, end);
     double best_r = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t < surface.triangle_count; ++t) {
-        if (surface.degenerate(t)) continue;
+        const glm::dvec3 tlo = dvec(surface.face_min[t]), thi = dvec(surface.face_max[t]);
+        if (tlo.x > hi.x || thi.x < lo.x || tlo.y > hi.y || thi.y < lo.y || tlo.z > hi.z ||
+            thi.z < lo.z || surface.degenerate(t))
+            continue;
         const std::uint32_t* c = &surface.corner_vertex[t * 3];
         const glm::dvec3 a = dvec(surface.positions[c[0]]), b = dvec(surface.positions[c[1]]),
                          cc = dvec(surface.positions[c[2]]);
-        const glm::dvec3 tlo = glm::min(a, glm::min(b, cc)), thi = glm::max(a, glm::max(b, cc));
-        if (tlo.x > hi.x || thi.x < lo.x || tlo.y > hi.y || thi.y < lo.y || tlo.z > hi.z ||
-            thi.z < lo.z)
-            continue;
         glm::dvec3 bary;
         const double r = intersect(o, dir, a, b, cc, &bary);
         if (r < 0.0 || r > static_cast<double>(max_distance) || r >= best_r) continue;

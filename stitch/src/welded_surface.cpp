@@ -305,7 +305,19 @@ WeldedSurface weld_surface(const glm::vec3* corner_positions, std::size_t triang
     s.weld_distance = std::max(0.0, options.tolerance) * s.diagonal;
     weld_corners(corner_positions, triangle_count * 3, lo, &s);
     s.face_normals.resize(triangle_count);
+    s.face_min.resize(triangle_count);
+    s.face_max.resize(triangle_count);
     for (std::size_t t = 0; t < triangle_count; ++t) {
+        const glm::vec3& a = s.positions[s.corner_vertex[t * 3]];
+        const glm::vec3& b = s.positions[s.corner_vertex[t * 3 + 1]];
+        const glm::vec3& c = s.positions[s.corner_vertex[t * 3 + 2]];
+        if (finite(a) && finite(b) && finite(c)) {
+            s.face_min[t] = glm::min(a, glm::min(b, c));
+            s.face_max[t] = glm::max(a, glm::max(b, c));
+        } else {
+            s.face_min[t] = glm::vec3(1.0f);
+            s.face_max[t] = glm::vec3(-1.0f);
+        }
         s.face_normals[t] = face_normal(s, t);
         if (s.degenerate(t)) ++s.stats.degenerate_triangles;
     }

@@ -45,6 +45,9 @@ struct WeldedSurface {
     // vertex's triangles (1 / length^2). 0 on boundary and non-manifold edges, where the defect
     // measures something else.
     std::vector<float> curvature;
+    // Per triangle: scene-space bounds of its welded corners (lo > hi when a corner is not
+    // finite), for the scans every wrap map makes over all triangles.
+    std::vector<glm::vec3> face_min, face_max;
     // Per triangle: unit geometric normal by its winding, (0, 0, 0) when degenerate.
     std::vector<glm::vec3> face_normals;
     // Triangles around each vertex (CSR): vertex_faces[vertex_face_begin[v] ..
