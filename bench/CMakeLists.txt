@@ -1,6 +1,11 @@
 add_executable(bench_stitch bench_stitch.cpp)
 target_link_libraries(bench_stitch PRIVATE texstitch::stitch benchmark::benchmark texstitch_warnings)
 
+# The wrap projection's geometry: stitch/src internals through a private include dir.
+add_executable(bench_expmap bench_expmap.cpp)
+target_include_directories(bench_expmap PRIVATE ${CMAKE_SOURCE_DIR}/stitch/src)
+target_link_libraries(bench_expmap PRIVATE texstitch::stitch benchmark::benchmark texstitch_warnings)
+
 add_executable(bench_peak_memory peak_memory.cpp)
 target_link_libraries(bench_peak_memory PRIVATE texstitch::stitch texstitch_warnings)
 
