@@ -539,18 +539,19 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
         // centre lies in a stamped face come first; then the border texels that bilinear sampling
         // inside a stamped face reads (within one texel of it), so island borders show no crack.
         const bool srgb = is_colour_channel(opt.target) && img.encoding == Encoding::SRGB;
-        const int bands = std::max(1, std::min(threads, (touched.y1 - touched.y0) / 64));
+        const std::size_t rows = static_cast<std::size_t>(touched.y1 - touched.y0);
+        const int bands = static_cast<int>(internal::chunk_count(threads, rows, 64));
         std::vector<std::vector<std::uint32_t>> written(
             static_cast<std::size_t>(bands), std::vector<std::uint32_t>(faces.size(), 0));
         const bool fades = opt.angle_fade_start < opt.angle_fade_end || opt.depth_fade > 0.0f;
-        auto run_band_typed = [&](int band, auto type_tag) {
+        auto run_band_typed = [&](std::size_t band, std::size_t row0, std::size_t row1,
+                                  auto type_tag) {
             constexpr PixelType kType = decltype(type_tag)::value;
             using Stored = typename internal::TexelCodec<kType>::Stored;
             Stored* texels = reinterpret_cast<Stored*>(img.pixels.data());
             const int channels = img.channels;
-            const int rows = touched.y1 - touched.y0;
-            const Rect band_rect{touched.x0, touched.y0 + rows * band / bands, touched.x1,
-                                 touched.y0 + rows * (band + 1) / bands};
+            const Rect band_rect{touched.x0, touched.y0 + static_cast<int>(row0), touched.x1,
+                                 touched.y0 + static_cast<int>(row1)};
             std::uint32_t* counts = written[static_cast<std::size_t>(band)].data();
             std::uint8_t* scratch = st.scratch.data();
             std::uint8_t* changed = st.changed.data();
@@ -576,13 +577,13 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     if (!(cover > 0.0f)) return false;
                 }
                 if (s.depth_test && !depth.visible(p, s.bias)) return false;
-                const glm::vec4 sample = bilinear_only
-                                             ? internal::bilinear_sample(pyr.levels[0], dp.x, dp.y)
-                                             : internal::sample_detail(pyr, s.footprint, dp.x, dp.y);
+                const glm::vec4 sample =
+                    bilinear_only ? internal::bilinear_sample(pyr.levels[0], dp.x, dp.y)
+                                  : internal::sample_detail(pyr, s.footprint, dp.x, dp.y);
                 Stored* texel = texels + idx * static_cast<std::size_t>(channels);
                 if (mode == Mode::Colour) {
                     if (!internal::composite_texel<kType>(texel, channels, srgb, opt.blend, sample,
-                                                        cover))
+                                                          cover))
                         return false;
                 } else if (mode == Mode::Data) {
                     if (!internal::composite_data<kType>(texel, route, opt.blend, sample, cover))
@@ -600,8 +601,10 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                     }
                     const glm::vec3 d = internal::detail_normal(sample);
                     glm::vec3 dt;
-                    if (!internal::detail_in_tangent_space(d, n, t, s.handedness, &dt)) return false;
-                    if (!internal::composite_normal<kType>(texel, dt, sample.a * cover)) return false;
+                    if (!internal::detail_in_tangent_space(d, n, t, s.handedness, &dt))
+                        return false;
+                    if (!internal::composite_normal<kType>(texel, dt, sample.a * cover))
+                        return false;
                 }
                 scratch[idx] = border ? kBorder : kWritten;
                 changed[idx] = std::max(changed[idx], code);
@@ -677,27 +680,23 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                 counts[fi] += count;
             }
         };
-        auto run_band = [&](int band) {
-            switch (img.type) {
-                case PixelType::U8:
-                    run_band_typed(band, std::integral_constant<PixelType, PixelType::U8>{});
-                    break;
-                case PixelType::U16:
-                    run_band_typed(band, std::integral_constant<PixelType, PixelType::U16>{});
-                    break;
-                case PixelType::F32:
-                    run_band_typed(band, std::integral_constant<PixelType, PixelType::F32>{});
-                    break;
-            }
-        };
-        if (bands == 1) {
-            run_band(0);
-        } else {
-            std::vector<std::thread> pool;
-            for (int b = 1; b < bands; ++b) pool.emplace_back(run_band, b);
-            run_band(0);
-            for (std::thread& t : pool) t.join();
-        }
+        internal::parallel_chunks(
+            threads, rows, 64, [&](std::size_t band, std::size_t row0, std::size_t row1) {
+                switch (img.type) {
+                    case PixelType::U8:
+                        run_band_typed(band, row0, row1,
+                                       std::integral_constant<PixelType, PixelType::U8>{});
+                        break;
+                    case PixelType::U16:
+                        run_band_typed(band, row0, row1,
+                                       std::integral_constant<PixelType, PixelType::U16>{});
+                        break;
+                    case PixelType::F32:
+                        run_band_typed(band, row0, row1,
+                                       std::integral_constant<PixelType, PixelType::F32>{});
+                        break;
+                }
+            });
 
         // Step 7 (beyond the paper): what happened, and what will surprise the artist.
         ImageReport ir;
@@ -731,7 +730,7 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
             }
             const std::vector<std::uint32_t> near = triangles_near(image, channel, changed);
             internal::report_shared_texels(geo, channel, image, image_label(image), st.scratch,
-                                         changed, stamped, near, &report.warnings);
+                                           changed, stamped, near, &report.warnings);
             internal::report_texel_density(results, image_label(image), image, &report.warnings);
         }
         report.texels_written += ir.texels_written;
