@@ -1,4 +1,4 @@
-add_executable(bench_stitch bench_stitch.cpp)
+add_executable(bench_stitch bench_stitch.cpp naive.cpp)
 target_link_libraries(bench_stitch PRIVATE texstitch::stitch benchmark::benchmark texstitch_warnings)
 
 add_executable(bench_peak_memory peak_memory.cpp)

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "naive.h"
 #include "synthetic.h"
 #include "texstitch/live_preview.h"
 #include "texstitch/stitch.h"
@@ -177,9 +178,9 @@ void BM_Naive_512Target_106kTris(benchmark::State& state) {
     const Image source = bench::random_rgba(512, 512, 6);
     for (auto _ : state) {
         Image target = source;
-        benchmark::DoNotOptimize(naive_stitch(target, 0, scene, detail,
-                                              bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f}),
-                                              Channel::BaseColor));
+        benchmark::DoNotOptimize(bench::naive_stitch(
+            target, 0, scene, detail, bench::box({0.0f, 0.0f, 0.1f}, {0.5f, 0.5f, 0.4f}),
+            Channel::BaseColor));
     }
 }
 BENCHMARK(BM_Naive_512Target_106kTris)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

@@ -6,13 +6,15 @@ add_library(texstitch_stitch
   src/box_projection.cpp
   src/face_selection.cpp
   src/occlusion.cpp
+  src/image_state.cpp
+  src/face_setup.cpp
   src/pixel_codec.cpp
   src/detail_sampling.cpp
+  src/stamp.cpp
   src/seam_padding.cpp
   src/report.cpp
   src/stitch.cpp
   src/live_preview.cpp
-  src/naive.cpp
   src/tangents.cpp)
 add_library(texstitch::stitch ALIAS texstitch_stitch)
 target_include_directories(texstitch_stitch PUBLIC include PRIVATE src)

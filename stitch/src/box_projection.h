@@ -1,6 +1,8 @@
-// Internal: step 1 of the paper, the texture cube as a projector (its M^P matrix).
+// Internal: step 1 of the paper, the texture cube as a projector (its M^P matrix), and the box
+// mode of the detail projection (detail_projection.h).
 #pragma once
 
+#include "detail_projection.h"
 #include "texstitch/types.h"
 
 namespace texstitch::internal {
@@ -30,5 +32,21 @@ struct BoxFrame {
 };
 
 BoxFrame make_box_frame(const Box& box);
+
+// The box projection: a face point's detail pixel is frame.detail_st of its box-space position
+// times the detail's size (`width` x `height`, level 0). It reads only the face's box-space map,
+// so every face point inside the box lands in the detail; points outside it are the box test's.
+class BoxProjection final : public DetailProjection {
+  public:
+    BoxProjection(const BoxFrame& frame, int width, int height);
+    DetailAffine face_map(const FaceSetup& face) const override;
+    glm::vec2 point(const FaceSetup& face, const glm::vec3& p_box,
+                    const glm::vec3& w) const override;
+
+  private:
+    glm::vec2 size_;    // box width and height
+    glm::vec2 pixels_;  // detail width and height
+    glm::vec2 to_px_;   // box x, y units to detail pixels (y down)
+};
 
 }  // namespace texstitch::internal

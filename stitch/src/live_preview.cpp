@@ -13,8 +13,7 @@ bool same_layer(const StitchLayer& a, const StitchLayer& b) {
     return a.detail == b.detail && a.box == b.box && a.options == b.options;
 }
 
-bool overlaps(const std::vector<ImageRect>& a,
-              const std::vector<ImageRect>& b) {
+bool overlaps(const std::vector<ImageRect>& a, const std::vector<ImageRect>& b) {
     for (const auto& [ia, ra] : a) {
         for (const auto& [ib, rb] : b) {
             if (ia == ib && !rect_intersection(ra, rb).empty()) return true;
@@ -33,8 +32,8 @@ void LivePreview::reset() {
     previous_.clear();
     report_ = {};
     first_ = true;
-    Stitcher::Impl& impl = stitcher_.impl();
-    for (Stitcher::Impl::ImageState& st : impl.states) {
+    Stitcher::Impl& impl = *stitcher_.impl_;
+    for (internal::ImageState& st : impl.states) {
         std::fill(st.changed.begin(), st.changed.end(), 0);
         st.changed_extent = {};
         st.max_code = 0;
@@ -43,7 +42,7 @@ void LivePreview::reset() {
 
 const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
                                        std::vector<ImageRect>* dirty_out) {
-    Stitcher::Impl& impl = stitcher_.impl();
+    Stitcher::Impl& impl = *stitcher_.impl_;
     if (images_.size() < impl.geo.image_sizes.size()) images_.resize(impl.geo.image_sizes.size());
     // Which texels must be redone: the old footprint of every layer that changed, moved in the
     // stack or went away, and the planned footprint of its new state.
@@ -72,7 +71,7 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         Image& img = images_[static_cast<std::size_t>(image)];
         const Image& src = sources_[static_cast<std::size_t>(image)];
         if (img.pixels.size() != src.pixels.size()) continue;
-        Stitcher::Impl::ImageState& st = impl.state(image);
+        internal::ImageState& st = impl.state(image);
         const std::size_t px = pixel_bytes(img);
         for (int y = r.y0; y < r.y1; ++y) {
             const std::size_t offset = (static_cast<std::size_t>(y) * img.width + r.x0);
@@ -124,7 +123,7 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
         Image& img = images_[static_cast<std::size_t>(image)];
         const Image& src = sources_[static_cast<std::size_t>(image)];
         if (img.pixels.size() != src.pixels.size()) continue;
-        const std::vector<std::uint8_t>& coverage = stitcher_.coverage(image);
+        const std::vector<Coverage>& coverage = stitcher_.coverage(image);
         const std::size_t px = pixel_bytes(img);
         for (int y = g.y0; y < g.y1; ++y) {
             skip.clear();
@@ -139,7 +138,7 @@ const StackReport& LivePreview::update(const std::vector<StitchLayer>& layers,
                     continue;
                 }
                 const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
-                if (coverage[i] != 0) continue;
+                if (coverage[i] != Coverage::Gutter) continue;
                 std::memcpy(img.pixels.data() + i * px, src.pixels.data() + i * px, px);
             }
         }

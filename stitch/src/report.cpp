@@ -18,7 +18,7 @@ std::string format_point(const glm::vec3& p) {
 }  // namespace
 
 void report_shared_texels(const Geometry& g, int channel, int image, const std::string& label,
-                          std::vector<std::uint8_t>& scratch, const Rect& changed,
+                          std::vector<TexelMark>& marks, const Rect& changed,
                           const std::vector<std::uint32_t>& stamped,
                           const std::vector<std::uint32_t>& candidates, std::vector<Warning>* out) {
     const Geometry::ChannelUv& ch = g.channels[channel];
@@ -31,7 +31,6 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
     w.image = image;
     glm::vec3 lo(1e30f), hi(-1e30f), centroid(0.0f);
     std::size_t texels = 0;
-    std::vector<std::uint8_t>& marks = scratch;
     for (const std::uint32_t t : candidates) {
         if (ch.image[t] != image) continue;
         if (std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(t)))
@@ -41,16 +40,17 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
         const Wrap ws = wrap_s_of(ch.wrap[t]), wt = wrap_t_of(ch.wrap[t]);
         if (rect_intersection(stored_bounds(tri, W, H, ws, wt), changed).empty()) continue;
         std::size_t hits = 0;
-        rasterize_uv(tri, W, H, ws, wt, changed, 0.0f,
-                     [&](int i, int j, float, float, float, float, float, bool inside) {
-                         std::uint8_t& m = marks[static_cast<std::size_t>(j) * W + i];
-                         if (!inside || (m != 1 && m != 2)) return;
-                         ++hits;
-                         if (m == 1) {
-                             m = 2;  // count each texel once, however many faces share it
-                             ++texels;
-                         }
-                     });
+        rasterize_uv(
+            tri, W, H, ws, wt, changed, 0.0f,
+            [&](int i, int j, float, float, float, float, float, bool inside) {
+                TexelMark& m = marks[static_cast<std::size_t>(j) * W + i];
+                if (!inside || (m != TexelMark::Written && m != TexelMark::Counted)) return;
+                ++hits;
+                if (m == TexelMark::Written) {
+                    m = TexelMark::Counted;  // each texel once, however many faces share it
+                    ++texels;
+                }
+            });
         if (hits == 0) continue;
         if (w.faces.size() < kMaxWarningFaces) w.faces.push_back(g.faces[t]);
         ++w.face_count;
@@ -62,8 +62,8 @@ void report_shared_texels(const Geometry& g, int channel, int image, const std::
     }
     for (int y = changed.y0; y < changed.y1; ++y) {
         for (int x = changed.x0; x < changed.x1; ++x) {
-            std::uint8_t& m = marks[static_cast<std::size_t>(y) * W + x];
-            if (m == 2) m = 1;
+            TexelMark& m = marks[static_cast<std::size_t>(y) * W + x];
+            if (m == TexelMark::Counted) m = TexelMark::Written;
         }
     }
     if (w.face_count == 0) return;
@@ -114,6 +114,63 @@ void report_texel_density(const std::vector<FaceResult>& faces, const std::strin
                   static_cast<double>(median));
     w.message = buf;
     out->push_back(std::move(w));
+}
+
+Warning nothing_hit(Channel target) {
+    Warning w;
+    w.kind = WarningKind::NothingHit;
+    w.message =
+        std::string("the box touches no face that has a ") + channel_name(target) + " texture";
+    return w;
+}
+
+ImageReport report_image(const Geometry& geo, int channel, int image, const std::string& label,
+                         const std::vector<FaceSetup>& faces,
+                         const std::vector<std::size_t>& written, ImageState* st, TriangleQuery* q,
+                         std::vector<Warning>* out) {
+    ImageReport ir;
+    ir.image = image;
+    std::vector<FaceResult> results;
+    std::vector<std::uint8_t> wrote(faces.size(), 0);
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+        const std::size_t n = written[fi];
+        if (n == 0) continue;
+        wrote[fi] = 1;
+        ir.faces_stamped += 1;
+        ir.texels_written += n;
+        results.push_back({faces[fi].triangle, n, faces[fi].footprint.major});
+    }
+    if (ir.texels_written == 0) return ir;
+    // The changed rect: the bounds of the faces that wrote (a texel or two generous).
+    Rect changed;
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+        if (wrote[fi]) changed = rect_union(changed, faces[fi].bounds);
+    }
+    ir.changed = changed;
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+        if (wrote[fi]) merge_image_rect(ir.parts, image, faces[fi].bounds);
+    }
+    std::vector<std::uint32_t> stamped;
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+        if (wrote[fi]) stamped.push_back(faces[fi].triangle);
+    }
+    const std::vector<std::uint32_t> near = triangles_near(geo, image, channel, changed, st, q);
+    report_shared_texels(geo, channel, image, label, st->marks, changed, stamped, near, out);
+    report_texel_density(results, label, image, out);
+    return ir;
+}
+
+void finish_report(const StitchOptions& options, StitchReport* report) {
+    report->status =
+        report->texels_written > 0 ? StitchStatus::Stamped : StitchStatus::NothingStamped;
+    if (report->texels_written > 0 || report->faces_selected == 0) return;
+    Warning w;
+    w.kind = WarningKind::NothingStamped;
+    w.message =
+        std::to_string(report->faces_selected) + " faces are inside the box but none was stamped" +
+        (report->faces_facing == 0 && options.facing ? ": they all face away from the projector"
+                                                     : "");
+    report->warnings.push_back(std::move(w));
 }
 
 }  // namespace texstitch::internal

@@ -6,7 +6,17 @@
 
 namespace texstitch::internal {
 
-std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
+namespace {
+// What each texel of the search window is to the breadth-first search.
+enum Search : std::uint8_t {
+    kUnclaimed = 0,  // gutter no front has reached
+    kClaimed = 1,    // gutter taken by the front that reached it first
+    kCovered = 2,    // covered: a source, never written
+    kSeed = 3,       // covered, next to the gutter: where the search starts
+};
+}  // namespace
+
+std::size_t pad_seams(Image& img, const std::vector<Coverage>& coverage,
                       const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius,
                       std::vector<std::uint8_t>* state_buffer) {
     const int W = img.width, H = img.height;
@@ -16,31 +26,30 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     const Rect window =
         max_radius < 0 ? Rect{0, 0, W, H} : rect_grow(region, 2 * max_radius + 1, W, H);
     const int ww = window.x1 - window.x0, wh = window.y1 - window.y0;
-    // Per window texel: 0 unclaimed gutter, 1 claimed, 2 covered (a source), 3 a covered texel
-    // next to the gutter (a seed).
+    // Per window texel: a Search value.
     std::vector<std::uint8_t>& state = *state_buffer;
     state.resize(static_cast<std::size_t>(ww) * wh);
     bool any_gutter = false;
     for (int y = 0; y < wh; ++y) {
-        const std::uint8_t* cov =
+        const Coverage* cov =
             coverage.data() + static_cast<std::size_t>(y + window.y0) * W + window.x0;
         std::uint8_t* row = state.data() + static_cast<std::size_t>(y) * ww;
         for (int x = 0; x < ww; ++x) {
-            row[x] = cov[x] != 0 ? 2 : 0;
-            any_gutter |= cov[x] == 0;
+            row[x] = cov[x] != Coverage::Gutter ? kCovered : kUnclaimed;
+            any_gutter |= cov[x] == Coverage::Gutter;
         }
     }
     if (!any_gutter) return 0;
     // Seeds: the covered neighbours of every gutter texel (the gutter is usually the smaller set).
     for (int y = 0; y < wh; ++y) {
         for (int x = 0; x < ww; ++x) {
-            if (state[static_cast<std::size_t>(y) * ww + x] != 0) continue;
+            if (state[static_cast<std::size_t>(y) * ww + x] != kUnclaimed) continue;
             for (int dy = -1; dy <= 1; ++dy) {
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int nx = x + dx, ny = y + dy;
                     if (nx < 0 || ny < 0 || nx >= ww || ny >= wh) continue;
                     std::uint8_t& n = state[static_cast<std::size_t>(ny) * ww + nx];
-                    if (n == 2) n = 3;
+                    if (n == kCovered) n = kSeed;
                 }
             }
         }
@@ -54,8 +63,8 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
     for (int y = 0; y < wh; ++y) {
         for (int x = 0; x < ww; ++x) {
             std::uint8_t& st = state[static_cast<std::size_t>(y) * ww + x];
-            if (st != 3) continue;
-            st = 2;
+            if (st != kSeed) continue;
+            st = kCovered;
             const std::int32_t gi = (y + window.y0) * W + (x + window.x0);
             const std::uint8_t code = changed[static_cast<std::size_t>(gi)];
             const std::int32_t reach = code == 0 ? -2 : (code == 255 ? -1 : code - 1);
@@ -76,8 +85,8 @@ std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
                     const int nx = x + dx, ny = y + dy;
                     if (nx < 0 || ny < 0 || nx >= ww || ny >= wh) continue;
                     const std::int32_t wi = ny * ww + nx;
-                    if (state[static_cast<std::size_t>(wi)] != 0) continue;
-                    state[static_cast<std::size_t>(wi)] = 1;
+                    if (state[static_cast<std::size_t>(wi)] != kUnclaimed) continue;
+                    state[static_cast<std::size_t>(wi)] = kClaimed;
                     std::int32_t reach = f.reach;
                     if (reach >= 0) reach = reach >= 1 ? reach - 1 : -3;  // -3: out of reach
                     const int gx = nx + window.x0, gy = ny + window.y0;

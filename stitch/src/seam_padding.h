@@ -22,9 +22,9 @@ inline std::uint8_t radius_code(int padding) {
 }
 
 // Pads `img` inside `region` (stored texel coordinates), reading sources up to the largest
-// radius beyond it. coverage: 0 gutter, >0 covered. changed: radius codes. Returns texels written.
-// `state` is a work buffer, reused across calls.
-std::size_t pad_seams(Image& img, const std::vector<std::uint8_t>& coverage,
+// radius beyond it. coverage: Stitcher::coverage of the image (only Gutter texels are written).
+// changed: radius codes. Returns texels written. `state` is a work buffer, reused across calls.
+std::size_t pad_seams(Image& img, const std::vector<Coverage>& coverage,
                       const std::vector<std::uint8_t>& changed, const Rect& region, int max_radius,
                       std::vector<std::uint8_t>* state);
 

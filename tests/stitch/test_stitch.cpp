@@ -187,11 +187,11 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
     const StackReport r =
         stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1.2f, 1.2f, 0.2f}), o)});
     ASSERT_GT(r.texels_padded, 0u);
-    const std::vector<std::uint8_t>& cov = stitcher.coverage(0);
+    const std::vector<Coverage>& cov = stitcher.coverage(0);
     // Every texel any triangle touches is stamped: no crack along the island borders.
     for (int j = 0; j < 128; ++j) {
         for (int i = 0; i < 128; ++i) {
-            if (cov[j * 128 + i] == 0) continue;
+            if (cov[j * 128 + i] == Coverage::Gutter) continue;
             const std::uint8_t* px = test::u8_at(images[0], i, j);
             ASSERT_EQ(px[0], 255) << i << "," << j;
             ASSERT_EQ(px[1], 0) << i << "," << j;
@@ -215,7 +215,7 @@ TEST(stitch, uv_seam_has_no_crack_and_padding_hides_it_at_every_mip_level) {
         const int size = 128 >> level;
         for (int j = 0; j < 128; ++j) {
             for (int i = 0; i < 128; ++i) {
-                if (cov[j * 128 + i] == 0) continue;
+                if (cov[j * 128 + i] == Coverage::Gutter) continue;
                 const float x = (i + 0.5f) / 128.0f * size - 0.5f,
                             y = (j + 0.5f) / 128.0f * size - 0.5f;
                 const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, size - 1);
@@ -250,11 +250,11 @@ TEST(stitch, padding_stops_at_other_islands) {
     StitchOptions o;
     o.padding = kPaddingFill;
     stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1, 1, 0.2f}), o)});
-    const std::vector<std::uint8_t>& cov = stitcher.coverage(0);
+    const std::vector<Coverage>& cov = stitcher.coverage(0);
     int other_island = 0;
     for (int j = 0; j < 64; ++j) {
         for (int i = 0; i < 5; ++i) {
-            if (j < 60 || cov[j * 64 + i] == 0) continue;
+            if (j < 60 || cov[j * 64 + i] == Coverage::Gutter) continue;
             ++other_island;
             ASSERT_EQ(std::memcmp(test::u8_at(images[0], i, j), test::u8_at(before, i, j), 4), 0)
                 << i << "," << j;

@@ -90,6 +90,13 @@ std::string prepare_detail(const Image& detail, const DetailPrepare& how, Detail
 // The same with values Colour (as_colour) or Data.
 std::string prepare_detail(const Image& detail, bool as_colour, DetailPyramid* out);
 
+// What a texel of an image is to the triangles that sample it (Stitcher::coverage).
+enum class Coverage : std::uint8_t {
+    Gutter = 0,  // no triangle touches the texel
+    Partly = 1,  // a triangle touches its square, but no triangle contains its centre
+    Centre = 2,  // a triangle contains its centre
+};
+
 // A triangle of the scene: primitive index and triangle index inside it.
 struct FaceRef {
     std::uint32_t primitive = 0;
@@ -129,13 +136,30 @@ struct ImageReport {
     std::vector<ImageRect> parts;
 };
 
+// What became of one layer. The first three kinds applied it (error empty); the others did not,
+// and StitchReport::error says why in a sentence.
+enum class StitchStatus : std::uint8_t {
+    Stamped,         // at least one texel was written
+    NothingHit,      // the box touches no face that has a texture in the target channel
+    NothingStamped,  // faces were hit but none wrote a texel (facing, occlusion, fades, opacity 0,
+                     // or a clip that leaves them out)
+    InvalidLayer,    // the box or the options fail validate_layer; the error names the field
+    NoDetail,        // the layer has no prepared detail
+    WrongDetail,     // the detail was prepared for another kind of channel
+    ImageNotLoaded,  // a target image is missing, malformed, or not at the size the scene declares
+    TooFewChannels,  // a normal map with fewer than three colour channels
+};
+
 struct StitchReport {
+    StitchStatus status = StitchStatus::NothingStamped;
     std::size_t faces_selected = 0;  // faces using the target channel that intersect the box
     std::size_t faces_facing = 0;    // of those, the ones passing the facing rule
     std::size_t texels_written = 0;
     std::vector<ImageReport> images;
     std::vector<Warning> warnings;
-    std::string error;  // non-empty: the stitch was not applied (bad box, bad detail, ...)
+    // Non-empty exactly when the layer was not applied (status InvalidLayer and after): one
+    // sentence for the artist. An image error can come after earlier images were stamped.
+    std::string error;
 };
 
 struct StackReport {
@@ -185,22 +209,15 @@ class Stitcher {
     // only. Lets a caller decode just the textures it needs.
     std::vector<ImageRect> plan(const StitchLayer& layer);
 
-    // The texels of `image` that some triangle covers (1 = partly, 2 = texel centre inside),
-    // 0 = gutter. Built on first use and cached. Row-major, image-sized.
-    const std::vector<std::uint8_t>& coverage(int image);
-
-    // The internal state, exposed to the incremental re-stitcher in live_preview.cpp.
-    struct Impl;
-    Impl& impl() { return *impl_; }
+    // How the triangles sampling `image` cover each of its texels. Built on first use and
+    // cached. Row-major, image-sized.
+    const std::vector<Coverage>& coverage(int image);
 
   private:
+    // The state kept between calls (stitcher_impl.h); the incremental re-stitcher reaches it.
+    struct Impl;
+    friend class LivePreview;
     std::unique_ptr<Impl> impl_;
 };
-
-// The paper's own loop, kept as the benchmark baseline: for every texel of the target, test
-// every selected face; centre sampling, nearest detail pixel, no padding, no facing, no
-// occlusion. Not used by texstitch itself.
-std::size_t naive_stitch(Image& target, int image, const Scene& scene, const Image& detail,
-                         const Box& box, Channel channel);
 
 }  // namespace texstitch
