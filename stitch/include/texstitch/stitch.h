@@ -1,15 +1,19 @@
 // texstitch stitch module: the entry points.
 //
-// The pipeline follows the paper's steps, one source file each:
-//   box_projection    scene point -> box space -> detail st
-//   face_selection    exact triangle/box overlap, facing rule
-//   occlusion         first surface along each projection ray (a depth map on the front face)
-//   uv_raster         texels a UV triangle covers, including partly covered border texels
-//   detail_sampling   footprint-matched filtering of the detail (bilinear or anisotropic mips)
-//   compositing       blend modes in linear light, written back in the target's own encoding
-//   seam_padding      grow the stamp into the gutter, never into another island
-//   report            faces, texels and the warnings an artist needs
-// stitch.cpp chains them; live_preview.cpp re-stitches incrementally for the editor.
+// The pipeline follows the paper's steps (Fig. 6), one stage per source file in stitch/src:
+//   box_projection     step 1: scene point -> box space -> detail (s, t), the texture cube
+//   face_selection     step 3: exact triangle/box overlap, facing rule
+//   occlusion          first surface along each projection ray (a depth map on the front face)
+//   face_setup         step 4: per face, the affine maps texel_xy -> box space -> detail pixels
+//   uv_raster          the texels a UV triangle covers, including partly covered border texels
+//   stamp              steps 5 and 6, the texel loop: centre pass, then border pass
+//   detail_sampling    step 5: footprint-matched filtering of the detail (bilinear or mips)
+//   compositing        step 6: blend modes in linear light, written in the target's encoding
+//   seam_padding       grow the stamp into the gutter, never into another island
+//   report             step 7: faces, texels and the warnings an artist needs
+// detail_projection.h is the interface "face point -> detail (s, t)" that box_projection
+// implements; image_state keeps per-image coverage and lookups between stitches; stitch.cpp
+// chains the stages (Stitcher::Impl::stamp); live_preview.cpp re-stitches incrementally.
 #pragma once
 
 #include <cstdint>

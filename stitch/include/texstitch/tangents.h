@@ -3,11 +3,11 @@
 // A normal map's +X follows the tangent T and its +Y the bitangent B = w * cross(N, T), w = +/-1
 // (glTF TANGENT). glTF's v runs down the image while a normal map's +Y is up, so T points along
 // +u and B along -v. When a file has no TANGENT, glTF asks for MikkTSpace tangents; these follow
-// MikkTSpace's rules (see docs/normal-maps.md): per face the direction of +u, projected into each
-// corner's normal plane and weighted by the corner's angle, summed over the faces that share a
-// vertex (same position, normal and uv) and the same handedness, then normalised. A vertex where
-// mirrored and unmirrored faces meet gets one tangent per handedness, which is why the result is
-// per corner.
+// MikkTSpace's rules (docs/detail-maps.md, "Tangents without a TANGENT attribute"): per face the
+// direction of +u, projected into each corner's normal plane and weighted by the corner's angle,
+// summed over the faces that share a vertex (same position, normal and uv) and the same
+// handedness, then normalised. A vertex where mirrored and unmirrored faces meet gets one tangent
+// per handedness, which is why the result is per corner.
 #pragma once
 
 #include <vector>
