@@ -19,3 +19,9 @@ add_library(texstitch_stitch
 add_library(texstitch::stitch ALIAS texstitch_stitch)
 target_include_directories(texstitch_stitch PUBLIC include PRIVATE src)
 target_link_libraries(texstitch_stitch PUBLIC glm::glm PRIVATE Threads::Threads texstitch_warnings)
+
+# The module's internal headers (stitch/src), for its own stage tests: link this to include
+# "occlusion.h" and the like. Nothing outside tests/stitch links it.
+add_library(texstitch_stitch_internal INTERFACE)
+target_include_directories(texstitch_stitch_internal INTERFACE src)
+target_link_libraries(texstitch_stitch_internal INTERFACE texstitch_stitch)

@@ -6,8 +6,22 @@ add_library(texstitch_test_support STATIC support/scenes.cpp)
 target_include_directories(texstitch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(texstitch_test_support PUBLIC texstitch::stitch PRIVATE texstitch_warnings)
 
-add_executable(test_stitch stitch/test_projection.cpp stitch/test_stitch.cpp stitch/test_normals.cpp)
-target_link_libraries(test_stitch PRIVATE texstitch_test_support texstitch::stitch GTest::gtest_main texstitch_warnings)
+# One file per stage of stitch/src, and test_stitch.cpp for the whole pipeline. Links the stitch
+# layer alone (its internal headers included through texstitch_stitch_internal).
+add_executable(test_stitch
+  stitch/test_box_projection.cpp
+  stitch/test_face_selection.cpp
+  stitch/test_occlusion.cpp
+  stitch/test_uv_raster.cpp
+  stitch/test_detail_sampling.cpp
+  stitch/test_compositing.cpp
+  stitch/test_stamp.cpp
+  stitch/test_seam_padding.cpp
+  stitch/test_report.cpp
+  stitch/test_normals.cpp
+  stitch/test_live_preview.cpp
+  stitch/test_stitch.cpp)
+target_link_libraries(test_stitch PRIVATE texstitch_test_support texstitch_stitch_internal GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_stitch PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 add_library(texstitch_cpu_render STATIC support/cpu_render.cpp)

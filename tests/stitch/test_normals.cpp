@@ -1,4 +1,6 @@
-// Normal, height and per-component data stitching, against analytic expectations.
+// Normal maps (tangents.cpp, and the normal path of stamp and compositing): tangent frames,
+// generated tangents, reoriented normal mapping, height to normals, masks, against analytic
+// expectations.
 //
 // The normal tests recover the world-space normal a renderer would see from each stamped texel
 // (its tangent-space value carried through the mesh's tangent frame, B = w * cross(N, T)) and
@@ -293,101 +295,7 @@ TEST(normals, height_detail_becomes_normals_with_its_strength) {
     }
 }
 
-// A 4-channel RGBA8 image with every texel (r, g, b, a).
-Image rgba(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {
-    return test::solid_image(w, h, r, g, b, a, 4);
-}
-
-TEST(channels, roughness_and_metallic_write_only_their_own_component) {
-    Scene scene = test::scene_of({test::unit_quad()}, 8, 8, Channel::MetallicRoughness);
-    const Box box = box_at({0, 0, 0}, {1, 1, 0.2f});
-    struct Case {
-        MapKind kind;
-        std::uint8_t expect[4];
-    } cases[] = {{MapKind::Roughness, {10, 200, 30, 40}},
-                 {MapKind::Metallic, {10, 20, 200, 40}},
-                 {MapKind::MetallicRoughness, {10, 90, 60, 40}}};
-    for (const Case& c : cases) {
-        StitchOptions o;
-        o.target = Channel::MetallicRoughness;
-        o.source = c.kind;
-        DetailPyramid d;
-        // Grey 200 for the single-component kinds; a glTF-layout (R unused, G 90, B 60) image.
-        const Image img = c.kind == MapKind::MetallicRoughness ? rgba(4, 4, 250, 90, 60)
-                                                               : rgba(4, 4, 200, 200, 200);
-        ASSERT_EQ(prepare_detail(img, detail_prepare_for(o), &d), "");
-        std::vector<Image> images{rgba(8, 8, 10, 20, 30, 40)};
-        Stitcher stitcher(scene);
-        const StackReport r = stitcher.apply(images, {layer(d, box, o)});
-        ASSERT_EQ(r.stitches[0].error, "");
-        const std::uint8_t* t = test::u8_at(images[0], 3, 4);
-        for (int k = 0; k < 4; ++k) EXPECT_EQ(t[k], c.expect[k]) << map_kind_name(c.kind) << k;
-    }
-}
-
-TEST(channels, occlusion_and_roughness_share_one_packed_texture) {
-    // WaterBottle-style ORM: occlusion in R and metallicRoughness in G and B of one image.
-    Scene scene = test::scene_of({test::unit_quad()}, 8, 8, Channel::Occlusion);
-    scene.materials[0].channels[static_cast<int>(Channel::MetallicRoughness)] =
-        scene.materials[0].channels[static_cast<int>(Channel::Occlusion)];
-    const Box box = box_at({0, 0, 0}, {1, 1, 0.2f});
-    StitchOptions occ, rough;
-    occ.target = Channel::Occlusion;
-    rough.target = Channel::MetallicRoughness;
-    rough.source = MapKind::Roughness;
-    DetailPyramid a, b;
-    ASSERT_EQ(prepare_detail(rgba(4, 4, 50, 50, 50), detail_prepare_for(occ), &a), "");
-    ASSERT_EQ(prepare_detail(rgba(4, 4, 220, 220, 220), detail_prepare_for(rough), &b), "");
-    std::vector<Image> images{rgba(8, 8, 255, 128, 0)};
-    Stitcher stitcher(scene);
-    stitcher.apply(images, {layer(a, box, occ), layer(b, box, rough)});
-    const std::uint8_t* t = test::u8_at(images[0], 4, 4);
-    EXPECT_EQ(t[0], 50);
-    EXPECT_EQ(t[1], 220);
-    EXPECT_EQ(t[2], 0);
-}
-
-TEST(channels, height_into_a_height_map_adds_keeps_the_max_or_replaces) {
-    Scene scene = test::scene_of({test::unit_quad()}, 8, 8, Channel::Height);
-    const Box box = box_at({0, 0, 0}, {1, 1, 0.2f});
-    struct Case {
-        BlendMode mode;
-        std::uint8_t expect;
-    } cases[] = {{BlendMode::Add, 160}, {BlendMode::Max, 100}, {BlendMode::Over, 60}};
-    for (const Case& c : cases) {
-        StitchOptions o;
-        o.target = Channel::Height;
-        o.blend = c.mode;
-        DetailPyramid d;
-        ASSERT_EQ(
-            prepare_detail(test::solid_image(4, 4, 60, 60, 60, 255, 1), detail_prepare_for(o), &d),
-            "");
-        std::vector<Image> images{test::solid_image(8, 8, 100, 100, 100, 255, 1)};
-        images[0].encoding = Encoding::Linear;
-        Stitcher stitcher(scene);
-        stitcher.apply(images, {layer(d, box, o)});
-        EXPECT_EQ(images[0].pixels[4 * 8 + 4], c.expect) << blend_mode_name(c.mode);
-    }
-}
-
-TEST(channels, data_details_are_never_gamma_converted) {
-    // An sRGB-tagged grey 128 roughness detail writes 128, not its linear-light value.
-    Scene scene = test::scene_of({test::unit_quad()}, 8, 8, Channel::MetallicRoughness);
-    StitchOptions o;
-    o.target = Channel::MetallicRoughness;
-    o.source = MapKind::Roughness;
-    Image grey = rgba(4, 4, 128, 128, 128);
-    grey.encoding = Encoding::SRGB;
-    DetailPyramid d;
-    ASSERT_EQ(prepare_detail(grey, detail_prepare_for(o), &d), "");
-    std::vector<Image> images{rgba(8, 8, 0, 0, 0)};
-    images[0].encoding = Encoding::SRGB;
-    Stitcher stitcher(scene);
-    stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1, 1, 0.2f}), o)});
-    EXPECT_EQ(test::u8_at(images[0], 2, 2)[1], 128);
-}
-
-TEST(channels, a_mask_shapes_a_map_that_has_no_alpha) {
+TEST(normals, a_mask_shapes_a_map_that_has_no_alpha) {
     // Left half of the mask opaque, right half clear: only the left half of the quad changes.
     Image mask = test::solid_image(8, 8, 0, 0, 0, 255, 1);
     for (int y = 0; y < 8; ++y)
@@ -405,37 +313,6 @@ TEST(channels, a_mask_shapes_a_map_that_has_no_alpha) {
     stitcher.apply(images, {layer(d, box_at({0, 0, 0}, {1, 1, 0.2f}), o)});
     EXPECT_GT(texel_normal16(images[0], 3, 8).x, 0.4f);
     EXPECT_LT(std::fabs(texel_normal16(images[0], 12, 8).x), 1e-3f);
-}
-
-TEST(channels, float_details_with_nans_prepare_as_zeros) {
-    // Found by fuzz_image: a NaN in an EXR reached a float-to-integer conversion.
-    Image img;
-    img.width = img.height = 2;
-    img.channels = 4;
-    img.type = PixelType::F32;
-    img.encoding = Encoding::Linear;
-    img.pixels.resize(2 * 2 * 4 * 4);
-    auto* f = reinterpret_cast<float*>(img.pixels.data());
-    for (int i = 0; i < 16; ++i) f[i] = (i % 3 == 0) ? std::nanf("") : 0.5f;
-    for (DetailValues v : {DetailValues::Colour, DetailValues::Data, DetailValues::Normals}) {
-        DetailPrepare how;
-        how.values = v;
-        DetailPyramid d;
-        ASSERT_EQ(prepare_detail(img, how, &d), "");
-        ASSERT_FALSE(d.levels.empty());
-    }
-}
-
-TEST(channels, a_map_that_does_not_fit_its_channel_is_refused) {
-    StitchOptions o;
-    o.target = Channel::BaseColor;
-    o.source = MapKind::Normal;
-    EXPECT_NE(validate_layer(box_at({0, 0, 0}, {1, 1, 1}), o), "");
-    o.target = Channel::Normal;
-    o.source = MapKind::Roughness;
-    EXPECT_NE(validate_layer(box_at({0, 0, 0}, {1, 1, 1}), o), "");
-    o.source = MapKind::Height;
-    EXPECT_EQ(validate_layer(box_at({0, 0, 0}, {1, 1, 1}), o), "");
 }
 
 }  // namespace
