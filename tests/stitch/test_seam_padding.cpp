@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "seam_padding.h"
 #include "support/scenes.h"
 #include "texstitch/stitch.h"
 
@@ -14,6 +15,30 @@ namespace {
 
 using test::box_at;
 using test::layer;
+
+constexpr Coverage G = Coverage::Gutter;
+constexpr Coverage C = Coverage::Centre;
+
+// A one-channel w x h image whose texel i holds the value i + 1 (so a copy shows its source).
+Image numbered(int w, int h) {
+    Image img = test::solid_image(w, h, 0, 0, 0, 255, 1);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        img.pixels[i] = static_cast<std::uint8_t>(i + 1);
+    return img;
+}
+
+struct Padded {
+    Image image;
+    std::size_t written;
+};
+
+// Pads `img` with the given coverage and radius codes inside `region`, as Stitcher::apply does.
+Padded pad(Image img, const std::vector<Coverage>& coverage,
+           const std::vector<std::uint8_t>& changed, Rect region, int max_radius) {
+    std::vector<std::uint8_t> state;
+    const std::size_t n = internal::pad_seams(img, coverage, changed, region, max_radius, &state);
+    return {std::move(img), n};
+}
 
 // A UV seam: the quad's two triangles are two islands with a gutter between them.
 //   uv:  (0.1,0.1)+-----+          +       The upper-left triangle sits at uv x in [0.1, 0.45],
@@ -115,6 +140,102 @@ TEST(seam_padding, padding_stops_at_other_islands) {
     EXPECT_GT(other_island, 0);
     // With fill, the gutter near the stamped island is red, far corners too.
     EXPECT_EQ(test::u8_at(images[0], 63, 0)[0], 255);
+}
+
+TEST(seam_padding, radius_codes_keep_the_radius_plus_one_and_fill_as_255) {
+    EXPECT_EQ(internal::radius_code(0), 1);
+    EXPECT_EQ(internal::radius_code(16), 17);
+    EXPECT_EQ(internal::radius_code(253), 254);
+    EXPECT_EQ(internal::radius_code(254), 255);
+    EXPECT_EQ(internal::radius_code(kPaddingFill), 255);
+}
+
+//   texel   0 1 2 3 | 4 5 6 7 8 9
+//   covered x x x x | . . . . . .     texel 3 changed with padding 2: the two gutter texels
+//   after   1 2 3 4 | 4 4 7 8 9 10    next to it take its value, the rest keep theirs.
+TEST(seam_padding, gutter_within_the_radius_takes_the_changed_texel_next_to_it) {
+    const std::vector<Coverage> cov{C, C, C, C, G, G, G, G, G, G};
+    std::vector<std::uint8_t> changed(10, 0);
+    changed[3] = internal::radius_code(2);
+    const Padded p = pad(numbered(10, 1), cov, changed, Rect{0, 0, 10, 1}, 2);
+    EXPECT_EQ(p.written, 2u);
+    const std::vector<std::uint8_t> expected{1, 2, 3, 4, 4, 4, 7, 8, 9, 10};
+    EXPECT_EQ(p.image.pixels, expected);
+}
+
+//   texel   0 1 2 | 3 4 5 6 7 8 | 9 10 11    Two islands, only the left one changed (fill): the
+//   covered x x x | . . . . . . | x  x  x    gutter between them splits in the middle; the left
+//   after   1 2 3 | 3 3 3 7 8 9 | 10 11 12   half takes the left island's border, the right half
+//                                            stays (it belongs to the unchanged island).
+TEST(seam_padding, a_gutter_between_two_islands_belongs_half_to_each) {
+    const std::vector<Coverage> cov{C, C, C, G, G, G, G, G, G, C, C, C};
+    std::vector<std::uint8_t> changed(12, 0);
+    for (int i = 0; i < 3; ++i) changed[static_cast<std::size_t>(i)] = 255;
+    const Padded p = pad(numbered(12, 1), cov, changed, Rect{0, 0, 12, 1}, -1);
+    EXPECT_EQ(p.written, 3u);
+    const std::vector<std::uint8_t> expected{1, 2, 3, 3, 3, 3, 7, 8, 9, 10, 11, 12};
+    EXPECT_EQ(p.image.pixels, expected);
+}
+
+//   texel   0 | 1 2 3 4 5 6 | 7 | 8 9 10 11 12 13    Texel 0 changed with padding 1, texel 7
+//   covered x | . . . . . . | x | .  .  .  .  .  .    with padding 3: each grows by its own
+//   after   1 | 1 3 4 8 8 8 | 8 | 8  8  8 12 13 14    radius into the gutter nearest to it.
+TEST(seam_padding, each_changed_texel_grows_by_its_own_stitchs_radius) {
+    std::vector<Coverage> cov(14, G);
+    cov[0] = C;
+    cov[7] = C;
+    std::vector<std::uint8_t> changed(14, 0);
+    changed[0] = internal::radius_code(1);
+    changed[7] = internal::radius_code(3);
+    const Padded p = pad(numbered(14, 1), cov, changed, Rect{0, 0, 14, 1}, 3);
+    EXPECT_EQ(p.written, 7u);
+    const std::vector<std::uint8_t> expected{1, 1, 3, 4, 8, 8, 8, 8, 8, 8, 8, 12, 13, 14};
+    EXPECT_EQ(p.image.pixels, expected);
+}
+
+TEST(seam_padding, only_gutter_texels_inside_the_region_are_written) {
+    // As above with padding 2, but the region starts at texel 5: texel 4 is passed through, not
+    // written.
+    const std::vector<Coverage> cov{C, C, C, C, G, G, G, G, G, G};
+    std::vector<std::uint8_t> changed(10, 0);
+    changed[3] = internal::radius_code(2);
+    const Padded p = pad(numbered(10, 1), cov, changed, Rect{5, 0, 10, 1}, 2);
+    EXPECT_EQ(p.written, 1u);
+    const std::vector<std::uint8_t> expected{1, 2, 3, 4, 5, 4, 7, 8, 9, 10};
+    EXPECT_EQ(p.image.pixels, expected);
+}
+
+TEST(seam_padding, distance_is_chessboard_distance_in_two_dimensions) {
+    // One changed covered texel in the middle of a 5 x 5 gutter, padding 1: its 8 neighbours
+    // (diagonals included) take its value, the outer ring keeps its own.
+    std::vector<Coverage> cov(25, G);
+    cov[12] = C;
+    std::vector<std::uint8_t> changed(25, 0);
+    changed[12] = internal::radius_code(1);
+    const Padded p = pad(numbered(5, 5), cov, changed, Rect{0, 0, 5, 5}, 1);
+    EXPECT_EQ(p.written, 8u);
+    for (int y = 0; y < 5; ++y) {
+        for (int x = 0; x < 5; ++x) {
+            const bool ring = std::abs(x - 2) <= 1 && std::abs(y - 2) <= 1;
+            const int own = y * 5 + x + 1;
+            EXPECT_EQ(p.image.pixels[static_cast<std::size_t>(y * 5 + x)], ring ? 13 : own)
+                << x << "," << y;
+        }
+    }
+}
+
+//   texel   0 1 | 2 3 | 4 | 5     Texel 1 changed (fill); texel 4 is partly covered, which
+//   covered x x | . . | ~ | .     counts as covered: never written, and a source of its own.
+//   after   1 2 | 2 4 | 5 | 6     Gutter 2 is nearest texel 1 and takes its value; 3 and 5 are
+//                                 nearest the unchanged texel 4 and keep theirs.
+TEST(seam_padding, covered_texels_are_never_written_and_hold_their_nearest_gutter) {
+    const std::vector<Coverage> cov{C, C, G, G, Coverage::Partly, G};
+    std::vector<std::uint8_t> changed(6, 0);
+    changed[1] = 255;
+    const Padded p = pad(numbered(6, 1), cov, changed, Rect{0, 0, 6, 1}, -1);
+    EXPECT_EQ(p.written, 1u);
+    const std::vector<std::uint8_t> expected{1, 2, 2, 4, 5, 6};
+    EXPECT_EQ(p.image.pixels, expected);
 }
 
 }  // namespace
