@@ -9,6 +9,7 @@ target_link_libraries(texstitch_test_support PUBLIC texstitch::stitch PRIVATE te
 # One file per stage of stitch/src, and test_stitch.cpp for the whole pipeline. Links the stitch
 # layer alone (its internal headers included through texstitch_stitch_internal).
 add_executable(test_stitch
+  stitch/test_parallel.cpp
   stitch/test_box_projection.cpp
   stitch/test_face_selection.cpp
   stitch/test_occlusion.cpp
