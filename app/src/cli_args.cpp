@@ -22,6 +22,7 @@ usage:
                  [--opacity F] [--blend MODE] [--angle-fade START,END] [--depth-fade F]
                  [--padding N|fill] [--name NAME] [--kind KIND] [--strength S]
                  [--normal-convention opengl|directx] [--map KIND=IMAGE]... [--mask IMAGE]
+                 [--filter sharp|box|mipmap|point]
                                           bake one stitch without a project file
 
 bake options:
@@ -35,6 +36,9 @@ bake options:
   CHANNEL                baseColor (default), normal, metallicRoughness, occlusion, emissive,
                          height
   MODE                   over (default; also: replace), multiply, screen, overlay, add, max, min
+  --filter F             how a detail finer than the texture is resampled: sharp (default; the
+                         least-squares fit for bilinear rendering), box (the mean over each
+                         texel), mipmap (texstitch 1.0), point (one sample a texel)
   KIND                   what an image holds: baseColor, normal, height, roughness, metallic,
                          metallicRoughness, occlusion, emissive (--kind: the --detail image;
                          default: what --target holds)
@@ -216,6 +220,10 @@ const BakeOption kBakeOptions[] = {
      "--blend must be over, replace, multiply, screen, overlay, add, max or min",
      [](const std::string& v, BakeArgs* a) {
          return parse_blend_mode(v, &stitch_options(a).blend);
+     }},
+    {"--filter", nullptr, "--filter must be sharp, box, mipmap or point",
+     [](const std::string& v, BakeArgs* a) {
+         return parse_detail_filter(v, &stitch_options(a).filter);
      }},
     {"--angle-fade", nullptr, "--angle-fade must be START,END in degrees",
      [](const std::string& v, BakeArgs* a) {

@@ -17,6 +17,7 @@ namespace texstitch::io {
 namespace {
 
 constexpr const char* kBlendList = "over (or replace), multiply, screen, overlay, add, max or min";
+constexpr const char* kFilterList = "sharp, box, mipmap or point";
 constexpr const char* kKindList =
     "baseColor, normal, height, roughness, metallic, metallicRoughness, occlusion or emissive";
 
@@ -123,7 +124,7 @@ struct Parser {
             "name",      "detail",           "target",  "center",    "rotation",
             "size",      "opacity",          "facing",  "occlusion", "blend",
             "angleFade", "depthFade",        "padding", "visible",   "kind",
-            "strength",  "normalConvention", "maps",    "mask"};
+            "strength",  "normalConvention", "maps",    "mask",      "filter"};
         warn_unknown(s, at + ".", known);
         std::string e;
         out->name = "stitch " + std::to_string(index + 1);
@@ -170,6 +171,12 @@ struct Parser {
             if (!(e = string(s["blend"], at + ".blend", &b)).empty()) return e;
             if (!parse_blend_mode(b, &o.blend))
                 return fail(at + ".blend", "is '" + b + "'; expected " + kBlendList);
+        }
+        if (s.contains("filter")) {
+            std::string f;
+            if (!(e = string(s["filter"], at + ".filter", &f)).empty()) return e;
+            if (!parse_detail_filter(f, &o.filter))
+                return fail(at + ".filter", "is '" + f + "'; expected " + kFilterList);
         }
         if (s.contains("kind")) {
             std::string k;
@@ -300,6 +307,7 @@ std::string project_to_json(const Project& project) {
         j["facing"] = o.facing;
         j["occlusion"] = o.occlusion;
         j["blend"] = blend_mode_name(o.blend);
+        j["filter"] = detail_filter_name(o.filter);
         j["angleFade"] = {o.angle_fade_start, o.angle_fade_end};
         j["depthFade"] = o.depth_fade;
         if (o.padding == kPaddingFill)

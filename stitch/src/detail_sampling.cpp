@@ -211,5 +211,96 @@ Footprint make_footprint(const glm::vec2& dx, const glm::vec2& dy, const DetailP
     return fp;
 }
 
+namespace {
+
+// Weight of tap k (offset k / n texels, k = -n..n) in the integral of the hat 1 - |x| against the
+// linear interpolation of taps spaced 1/n: the integral of hat(x) * phi_k(x), phi_k the tap's own
+// hat of radius 1/n. Both are piecewise linear, so Simpson's rule on each 1/n interval (where the
+// product is a quadratic) is exact. The weights sum to 1.
+float hat_tap_weight(int k, int n) {
+    const double h = 1.0 / n, c = k * h;
+    const auto hat = [](double x) { return std::fmax(0.0, 1.0 - std::fabs(x)); };
+    const auto phi = [&](double x) { return std::fmax(0.0, 1.0 - std::fabs(x - c) / h); };
+    double sum = 0.0;
+    for (const double a : {c - h, c}) {
+        const double b = a + h, m = 0.5 * (a + b);
+        sum += (b - a) / 6.0 * (hat(a) * phi(a) + 4.0 * hat(m) * phi(m) + hat(b) * phi(b));
+    }
+    return static_cast<float>(sum);
+}
+
+}  // namespace
+
+// g_k = sqrt(3) * (sqrt(3) - 2)^|k|, the inverse of the hat's Gram matrix (1/6, 2/3, 1/6),
+// truncated at |k| = 3 and normalised so a constant stays constant.
+const float kCrossWeights[kCrossReach + 1] = {
+    static_cast<float>(1.7320508075688772 / 0.98601797), static_cast<float>(-0.4641016151377546 / 0.98601797),
+    static_cast<float>(0.12435565298214105 / 0.98601797), static_cast<float>(-0.033320996790809 / 0.98601797)};
+
+TexelFilter make_texel_filter(DetailFilter filter, const glm::vec2& dx, const glm::vec2& dy,
+                              const DetailPyramid& pyramid) {
+    TexelFilter f;
+    const Footprint fp = make_footprint(dx, dy, pyramid);
+    f.major = fp.major;
+    if (filter == DetailFilter::Mipmap) {
+        f.kind = fp.bilinear_only() ? TexelFilter::Kind::Bilinear : TexelFilter::Kind::Mip;
+        f.mip = fp;
+        return f;
+    }
+    // Up to one detail pixel per texel (within float rounding of an exact 1:1) the texel's
+    // bilinear sample is the detail itself: nothing to integrate.
+    if (filter == DetailFilter::Point || !(fp.major > 1.0f + 1e-3f) || !std::isfinite(fp.major))
+        return f;
+    const int levels = static_cast<int>(pyramid.levels.size());
+    f.kind = TexelFilter::Kind::Taps;
+    f.dx = dx;
+    f.dy = dy;
+    const float lx = glm::length(dx), ly = glm::length(dy);
+    // The finest level whose pixels are at most half the footprint's longer side, so that taps
+    // one level pixel apart (at most) need no more than 4 steps per texel along either axis.
+    const bool sharp = filter == DetailFilter::Sharp;
+    const float span = 0.5f * std::fmax(lx, ly);
+    int level = span > 1.0f ? static_cast<int>(std::floor(std::log2(span))) : 0;
+    level = std::clamp(level, 0, levels - 1);
+    const DetailPyramid::Level& base = pyramid.levels[0];
+    const DetailPyramid::Level& l = pyramid.levels[static_cast<std::size_t>(level)];
+    f.level = level;
+    f.scale = glm::vec2(static_cast<float>(l.width) / static_cast<float>(base.width),
+                        static_cast<float>(l.height) / static_cast<float>(base.height));
+    const float pixel = static_cast<float>(1 << level);  // level pixel in level-0 pixels
+    const auto steps = [&](float len, int most) {
+        return std::clamp(static_cast<int>(std::ceil(len / pixel - 1e-4f)), 1, most);
+    };
+    if (sharp) {
+        f.cross = true;
+        const int mx = std::max(2, steps(lx, (TexelFilter::kMaxTaps - 1) / 2));
+        const int my = std::max(2, steps(ly, (TexelFilter::kMaxTaps - 1) / 2));
+        f.nx = 2 * mx + 1;
+        f.ny = 2 * my + 1;
+        for (int k = -mx; k <= mx; ++k) {
+            f.ox[k + mx] = static_cast<float>(k) / static_cast<float>(mx);
+            f.wx[k + mx] = hat_tap_weight(k, mx);
+        }
+        for (int k = -my; k <= my; ++k) {
+            f.oy[k + my] = static_cast<float>(k) / static_cast<float>(my);
+            f.wy[k + my] = hat_tap_weight(k, my);
+        }
+    } else {
+        // Two taps a level pixel: the midpoint rule on the bilinear detail is then within
+        // a fraction of a percent of the exact mean (exact on a ramp across the footprint).
+        f.nx = steps(2.0f * lx, TexelFilter::kMaxTaps);
+        f.ny = steps(2.0f * ly, TexelFilter::kMaxTaps);
+        for (int i = 0; i < f.nx; ++i) {
+            f.ox[i] = (static_cast<float>(i) + 0.5f) / static_cast<float>(f.nx) - 0.5f;
+            f.wx[i] = 1.0f / static_cast<float>(f.nx);
+        }
+        for (int j = 0; j < f.ny; ++j) {
+            f.oy[j] = (static_cast<float>(j) + 0.5f) / static_cast<float>(f.ny) - 0.5f;
+            f.wy[j] = 1.0f / static_cast<float>(f.ny);
+        }
+    }
+    return f;
+}
+
 }  // namespace internal
 }  // namespace texstitch

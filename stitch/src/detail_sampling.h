@@ -9,6 +9,8 @@
 // is area-averaged instead of aliased.
 #pragma once
 
+#include <cstdint>
+
 #include <glm/gtc/type_precision.hpp>
 
 #include "texstitch/stitch.h"
@@ -71,6 +73,61 @@ inline glm::vec4 sample_detail(const DetailPyramid& d, const Footprint& fp, floa
         sum += v;
     }
     return fp.taps == 1 ? sum : sum / static_cast<float>(fp.taps);
+}
+
+// One face's filter for the texel loop (types.h DetailFilter): how a texel's value is gathered
+// from the detail at its footprint, the parallelogram that the face's Jacobian J = [dx dy]
+// (detail pixels per texel step in x and in y) makes of the texel's square.
+//   Sharp  a tent of radius one texel in x and in y (the texel's bilinear hat), mapped through
+//          J, integrated by (2n+1)^2 taps at spacing 1/n texel on the finest level whose pixels
+//          are no coarser than a tap step: the weights are the hat's exact integral against the
+//          taps' linear interpolation. `cross` then asks the texel loop for the hat's inverse
+//          Gram filter across texels (kCrossTaps).
+//   Box    the mean of n_x * n_y taps at the midpoints of an even grid over the texel's square.
+//   Mipmap the 1.0 lookup (`mip`).
+// A magnified face (every detail pixel at least a texel) takes the bilinear sample at the texel
+// centre under every filter but Mipmap's own rule, which agrees.
+struct TexelFilter {
+    enum class Kind : std::uint8_t { Bilinear, Taps, Mip };
+    Kind kind = Kind::Bilinear;
+    float major = 1.0f;  // detail pixels per texel along the footprint's longer axis
+    bool cross = false;  // Sharp and minified: the inverse Gram filter follows
+    Footprint mip;       // Kind::Mip
+    // Kind::Taps: taps at p + ox[i] * dx + oy[j] * dy (level-0 pixels) with weight wx[i] * wy[j],
+    // on `level` (level-0 to level scale `scale`).
+    static constexpr int kMaxTaps = 9;
+    int nx = 1, ny = 1;
+    float ox[kMaxTaps] = {}, oy[kMaxTaps] = {}, wx[kMaxTaps] = {}, wy[kMaxTaps] = {};
+    glm::vec2 dx{0.0f}, dy{0.0f};
+    int level = 0;
+    glm::vec2 scale{1.0f};
+};
+
+TexelFilter make_texel_filter(DetailFilter filter, const glm::vec2& dst_dx,
+                              const glm::vec2& dst_dy, const DetailPyramid& pyramid);
+
+// The hat's inverse Gram filter, truncated: the texel loop's Sharp pass along rows, then columns,
+// of the texels of one island, weights kCrossWeights[|k|] for k = -kCrossReach..kCrossReach
+// (normalised to sum 1), the run continued past its ends by point reflection.
+inline constexpr int kCrossReach = 3;
+extern const float kCrossWeights[kCrossReach + 1];
+
+// Premultiplied value of a texel whose centre maps to detail pixel (px, py), by `f`.
+inline glm::vec4 sample_texel(const DetailPyramid& d, const TexelFilter& f, float px, float py) {
+    if (f.kind == TexelFilter::Kind::Bilinear) return bilinear_sample(d.levels[0], px, py);
+    if (f.kind == TexelFilter::Kind::Mip) return sample_detail(d, f.mip, px, py);
+    const DetailPyramid::Level& l = d.levels[static_cast<std::size_t>(f.level)];
+    glm::vec4 sum(0.0f);
+    for (int j = 0; j < f.ny; ++j) {
+        const float ry = px + f.oy[j] * f.dy.x, sy = py + f.oy[j] * f.dy.y;
+        glm::vec4 row(0.0f);
+        for (int i = 0; i < f.nx; ++i) {
+            const float x = ry + f.ox[i] * f.dx.x, y = sy + f.ox[i] * f.dx.y;
+            row += f.wx[i] * bilinear_sample(l, x * f.scale.x, y * f.scale.y);
+        }
+        sum += f.wy[j] * row;
+    }
+    return sum;
 }
 
 }  // namespace texstitch::internal

@@ -15,7 +15,7 @@ void setup_faces(const Geometry& geo, const PreparedLayer& layer,
     const int W = target.size.width, H = target.size.height;
     const glm::mat3 rot = layer.frame.box_from_world_rotation;
     const auto in_limits = [&](const Rect& b) {
-        for (const Rect& r : target.limits)
+        for (const Rect& r : target.reach_limits)
             if (!rect_intersection(b, r).empty()) return true;
         return false;
     };
@@ -28,9 +28,10 @@ void setup_faces(const Geometry& geo, const PreparedLayer& layer,
             s.wrap = ch.wrap[f.triangle];
             s.uv = uv_triangle(geo, channel, f.triangle, W, H);
             if (s.uv.degenerate) continue;
-            s.bounds = rect_intersection(
-                stored_bounds(s.uv, W, H, wrap_s_of(s.wrap), wrap_t_of(s.wrap)), target.limit);
-            if (s.bounds.empty() || !in_limits(s.bounds)) continue;
+            const Rect stored = stored_bounds(s.uv, W, H, wrap_s_of(s.wrap), wrap_t_of(s.wrap));
+            s.reach_bounds = rect_intersection(stored, target.reach_limit);
+            if (s.reach_bounds.empty() || !in_limits(s.reach_bounds)) continue;
+            s.bounds = rect_intersection(stored, target.limit);
             for (int k = 0; k < 3; ++k) {
                 s.box[k] = f.box[k];
                 s.normal[k] = rot * geo.normals[static_cast<std::size_t>(f.triangle) * 3 + k];
@@ -67,7 +68,8 @@ void setup_faces(const Geometry& geo, const PreparedLayer& layer,
             s.bias = layer.depth.empty() ? 0.0f : layer.depth.bias(s.geometric);
             s.depth_test = layer.options.occlusion &&
                            !layer.depth.all_visible(s.box[0], s.box[1], s.box[2], s.bias);
-            s.footprint = make_footprint(s.detail.dx, s.detail.dy, layer.detail);
+            s.filter =
+                make_texel_filter(layer.options.filter, s.detail.dx, s.detail.dy, layer.detail);
             keep[c] = 1;
         }
     });
@@ -85,19 +87,37 @@ void mark_open_edges(const Geometry& geo, int image, int channel, ImageState* st
                      std::vector<FaceSetup>* faces) {
     const ImageState::Across& ac = across_uv_edges(geo, image, channel, st);
     q->next(geo.triangle_count);
-    for (const FaceSetup& f : *faces) q->stamped_in[f.triangle] = q->query;
-    for (FaceSetup& f : *faces) {
+    std::vector<FaceSetup>& fs = *faces;
+    if (q->face_of.size() != geo.triangle_count) q->face_of.assign(geo.triangle_count, 0);
+    for (std::size_t fi = 0; fi < fs.size(); ++fi) {
+        q->stamped_in[fs[fi].triangle] = q->query;
+        q->face_of[fs[fi].triangle] = static_cast<std::uint32_t>(fi);
+    }
+    // Union-find over the faces, joined across shared UV edges.
+    std::vector<std::uint32_t> parent(fs.size());
+    for (std::size_t fi = 0; fi < fs.size(); ++fi) parent[fi] = static_cast<std::uint32_t>(fi);
+    const auto find = [&](std::uint32_t a) {
+        while (parent[a] != a) a = parent[a] = parent[parent[a]];
+        return a;
+    };
+    for (std::size_t fi = 0; fi < fs.size(); ++fi) {
+        FaceSetup& f = fs[fi];
         f.open_edges = false;
-        for (int k = 0; k < 3 && !f.open_edges; ++k) {
+        for (int k = 0; k < 3; ++k) {
             const std::size_t slot =
                 static_cast<std::size_t>(f.triangle) * 3 + static_cast<std::size_t>(k);
             bool closed = false;
-            for (std::uint32_t i = ac.start[slot]; i < ac.start[slot + 1] && !closed; ++i) {
-                closed = q->stamped_in[ac.triangles[i]] == q->query;
+            for (std::uint32_t i = ac.start[slot]; i < ac.start[slot + 1]; ++i) {
+                const std::uint32_t t = ac.triangles[i];
+                if (q->stamped_in[t] != q->query) continue;
+                closed = true;
+                const std::uint32_t a = find(static_cast<std::uint32_t>(fi)), b = find(q->face_of[t]);
+                if (a != b) parent[std::max(a, b)] = std::min(a, b);
             }
-            f.open_edges = !closed;
+            if (!closed) f.open_edges = true;
         }
     }
+    for (std::size_t fi = 0; fi < fs.size(); ++fi) fs[fi].island = find(static_cast<std::uint32_t>(fi));
 }
 
 }  // namespace texstitch::internal

@@ -37,6 +37,9 @@ struct PreparedLayer {
     float cos_end;         // cos of options.angle_fade_end
     bool fades;            // an angle or depth fade is on
     std::uint8_t code;     // the layer's padding as a radius code (seam_padding.h)
+    // How far a written texel's value reaches for its neighbours' samples: kCrossReach for the
+    // Sharp filter (its cross-texel pass), else 0.
+    int reach;
 };
 
 // The image a layer stamps, checked: its size is the scene's, a normal map has 3 colour channels.
@@ -49,6 +52,10 @@ struct TargetImage {
     // their bounding rect.
     std::vector<Rect> limits;
     Rect limit;
+    // The limits grown by the layer's reach (clamped to the image), and their bounding rect:
+    // texels whose samples the cross-texel pass reads for a texel within the limits.
+    std::vector<Rect> reach_limits;
+    Rect reach_limit;
     DataRoute route;    // Data: which components the detail writes, from which of its own
     bool srgb = false;  // a colour layer into an sRGB-encoded image
 };
@@ -74,12 +81,14 @@ struct FaceSetup {
     float bias;           // occlusion bias for its slope
     bool depth_test;      // some point of it may be hidden: test each texel
     bool open_edges;  // a UV edge not shared with another stamped face: border texels may need it
-    Footprint footprint;
-    Rect bounds;  // stored texels it may touch, within target.limit
+    TexelFilter filter;       // from the layer's filter and the face's Jacobian (detail.dx, dy)
+    Rect bounds;              // stored texels it may write, within target.limit (may be empty)
+    Rect reach_bounds;        // stored texels it may sample, within target.reach_limit
+    std::uint32_t island;     // its UV island among the stamped faces (mark_open_edges)
 };
 
 // Sets up `candidates` (faces in the box that stamp target's image) into `faces`, in candidate
-// order, dropping degenerate UV triangles and faces whose texel bounds meet no limit rect. Runs on
+// order, dropping degenerate UV triangles and faces whose texel bounds meet no reach limit rect. Runs on
 // up to `threads` threads. open_edges is left for mark_open_edges.
 void setup_faces(const Geometry& geo, const PreparedLayer& layer,
                  const std::vector<const SelectedFace*>& candidates, const TargetImage& target,
@@ -87,7 +96,9 @@ void setup_faces(const Geometry& geo, const PreparedLayer& layer,
 
 // Sets open_edges on each of `faces` (set up for `image` in `channel`): whether one of its UV
 // edges is not interior to the stamped region, i.e. no face of `faces` lies on the edge's other
-// side in UV (across_uv_edges). Only such faces need the border pass. Starts a query of `q`.
+// side in UV (across_uv_edges). Only such faces need the border pass. Also numbers the islands:
+// faces joined through shared UV edges get one `island` (the smallest index among them), which
+// bounds the cross-texel pass. Starts a query of `q`.
 void mark_open_edges(const Geometry& geo, int image, int channel, ImageState* st, TriangleQuery* q,
                      std::vector<FaceSetup>* faces);
 

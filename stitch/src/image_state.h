@@ -52,6 +52,7 @@ void build_image_state(const Geometry& geo, int image, ImageState* st);
 struct TriangleQuery {
     std::vector<std::uint32_t> stamped_in;  // per triangle: the query whose stitch stamps it
     std::vector<std::uint32_t> seen;        // per triangle: the query that last listed it
+    std::vector<std::uint32_t> face_of;     // per triangle in stamped_in: its index in the query's faces
     std::uint32_t query = 0;
     // Starts a new query over `triangle_count` triangles (sizing the arrays); when the counter
     // wraps, every entry is forgotten.

@@ -138,7 +138,7 @@ ImageReport report_image(const Geometry& geo, int channel, int image, const std:
         wrote[fi] = 1;
         ir.faces_stamped += 1;
         ir.texels_written += n;
-        results.push_back({faces[fi].triangle, n, faces[fi].footprint.major});
+        results.push_back({faces[fi].triangle, n, faces[fi].filter.major});
     }
     if (ir.texels_written == 0) return ir;
     // The changed rect: the bounds of the faces that wrote (a texel or two generous).

@@ -1,15 +1,22 @@
 // Internal: steps 5 and 6 of the paper, the texel loop. For each texel a set-up face reaches: its
 // point on the surface, the rules (inside the box, first surface, fades, opacity), the detail
-// sampled there with the face's footprint, composited into the target in its own encoding.
+// sampled there through the face's filter (detail_sampling.h TexelFilter), composited into the
+// target in its own encoding.
 //
-// Two passes, each over the faces in selection order:
-//   centre pass  texels whose centre lies in a stamped face. Overlapping (mirrored) UVs give a
-//                centre several owners: the first that stamps it wins; one that declines (outside
-//                the box, hidden) only keeps the border pass away from it (TexelMark::Decided).
-//   border pass  texels whose centre lies outside every stamped face but which bilinear sampling
-//                inside a face with an open UV edge reads. Each takes the face's nearest point, so
-//                the stamp continues across the island border with no crack.
-// The target's rows are split into bands, one per thread; a band writes only its own rows.
+// The target is worked in tiles of written texels; each tile runs three passes over the tile
+// grown by the layer's reach (the texels its values read):
+//   claim   face by face in selection order, which face owns each texel, and its sample:
+//           centre   texels whose centre lies in a stamped face. Overlapping (mirrored) UVs give a
+//                    centre several owners: the first whose detail is not transparent there wins;
+//                    one that declines (outside the box, hidden) only keeps the border pass away.
+//           border   texels whose centre lies outside every stamped face but which bilinear
+//                    sampling inside a face with an open UV edge reads. Each takes the face's
+//                    nearest point, so the stamp continues across the island border, no crack.
+//   cross   the Sharp filter only: its inverse Gram filter along rows, then columns, within
+//           each UV island's claimed texels (docs/quality.md).
+//   write   the tile's own texels within the limits: composited, marked (texel_mark.h).
+// Tiles are independent: worker threads take them in turn, and the result does not depend on the
+// thread count or on the clip (a clipped re-stitch claims the apron it reads, writes only inside).
 #pragma once
 
 #include <cstddef>
@@ -20,7 +27,7 @@
 
 namespace texstitch::internal {
 
-// Stamps `layer` through `faces` (set up for target's image, open edges marked) into
+// Stamps `layer` through `faces` (set up for target's image, open edges and islands marked) into
 // target.image, within target.limits. Clears st->marks where the faces may write, then marks
 // every texel it decides (texel_mark.h) and raises st->changed to layer.code where it writes.
 // Returns, per face, the texels it wrote. Runs on up to `threads` threads.

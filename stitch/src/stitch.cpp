@@ -69,7 +69,8 @@ internal::PreparedLayer prepare_layer(const internal::Geometry& geo, const BoxFr
         std::cos(glm::radians(opt.angle_fade_start)),
         std::cos(glm::radians(opt.angle_fade_end)),
         opt.angle_fade_start < opt.angle_fade_end || opt.depth_fade > 0.0f,
-        internal::radius_code(opt.padding)};
+        internal::radius_code(opt.padding),
+        opt.filter == DetailFilter::Sharp ? internal::kCrossReach : 0};
 }
 
 // Data layers: which components of an image with `colours` colour channels a detail of `kind`
@@ -258,6 +259,13 @@ bool Stitcher::Impl::target_image(std::vector<Image>& images, int image,
     }
     target->limit = Rect{};
     for (const Rect& r : target->limits) target->limit = rect_union(target->limit, r);
+    const int reach = options.filter == DetailFilter::Sharp ? internal::kCrossReach : 0;
+    target->reach_limits.clear();
+    target->reach_limit = Rect{};
+    for (const Rect& r : target->limits) {
+        target->reach_limits.push_back(rect_grow(r, reach, size.width, size.height));
+        target->reach_limit = rect_union(target->reach_limit, target->reach_limits.back());
+    }
     return true;
 }
 

@@ -40,6 +40,7 @@ constexpr const char* kChannelNames[kChannelCount] = {"baseColor", "normal",   "
                                                       "occlusion", "emissive", "height"};
 constexpr const char* kBlendNames[kBlendModeCount] = {"over", "multiply", "screen", "overlay",
                                                       "add",  "max",      "min"};
+constexpr const char* kFilterNames[kDetailFilterCount] = {"sharp", "box", "mipmap", "point"};
 constexpr const char* kMapKindNames[kMapKindCount] = {
     "auto",     "baseColor",         "normal",    "height",  "roughness",
     "metallic", "metallicRoughness", "occlusion", "emissive"};
@@ -129,7 +130,8 @@ bool operator==(const StitchOptions& a, const StitchOptions& b) {
            a.facing == b.facing && a.occlusion == b.occlusion &&
            a.angle_fade_start == b.angle_fade_start && a.angle_fade_end == b.angle_fade_end &&
            a.depth_fade == b.depth_fade && a.padding == b.padding && a.source == b.source &&
-           a.normal_directx == b.normal_directx && a.bump_strength == b.bump_strength;
+           a.normal_directx == b.normal_directx && a.bump_strength == b.bump_strength &&
+           a.filter == b.filter;
 }
 
 const char* channel_name(Channel channel) {
@@ -164,6 +166,21 @@ bool parse_blend_mode(const std::string& name, BlendMode* out) {
     if (name == "replace") {
         *out = BlendMode::Over;
         return true;
+    }
+    return false;
+}
+
+const char* detail_filter_name(DetailFilter filter) {
+    const int i = static_cast<int>(filter);
+    return i >= 0 && i < kDetailFilterCount ? kFilterNames[i] : "?";
+}
+
+bool parse_detail_filter(const std::string& name, DetailFilter* out) {
+    for (int i = 0; i < kDetailFilterCount; ++i) {
+        if (name == kFilterNames[i]) {
+            *out = static_cast<DetailFilter>(i);
+            return true;
+        }
     }
     return false;
 }
@@ -262,6 +279,7 @@ std::string validate_layer(const Box& box, const StitchOptions& o) {
     }
     if (!(std::isfinite(o.bump_strength) && o.bump_strength >= 0.0f && o.bump_strength <= 1000.0f))
         return "'strength' must lie in [0, 1000]";
+    if (static_cast<int>(o.filter) >= kDetailFilterCount) return "'filter' is not a known filter";
     return {};
 }
 

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -136,15 +135,17 @@ struct PsnrCase {
 // projector. Only opaque detail pixels on surfaces facing the projector within 60 degrees count.
 TEST(e2e, stamped_rose_reproduces_the_detail_seen_from_the_projector) {
     const PsnrCase cases[] = {
-        // Measured 33.9 dB: the bottle's 2048 texture is 2.8x coarser than the rose.
+        // Measured (anti-aliased render, see below) with the filters sharp / box / mipmap (1.0) /
+        // point: 42.6 / 46.7 / 42.0 / 44.3 dB. The bottle's 2048 texture is 2.8x coarser than the
+        // rose.
         {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.08f, 0.08f, 0.06f}),
-         128, 30.0},
-        // Measured 31.5 dB on the chest, neck and arms (1024 texture).
+         128, 40.0},
+        // 38.1 / 43.2 / 40.2 / 37.3 dB on the chest, neck and arms (1024 texture).
         {"CesiumMan/glTF/CesiumMan.gltf", test::box_at({0, 1.1f, 0.15f}, {0.3f, 0.3f, 0.3f}), 64,
-         28.0},
-        // Measured 35.0 dB: the Avocado's skin, 2048 texture, organic curvature.
+         35.0},
+        // 43.5 / 49.1 / 45.7 / 45.8 dB: the Avocado's skin, 2048 texture, organic curvature.
         {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.02f, 0.02f, 0.03f}), 128,
-         30.0},
+         40.0},
     };
     Image rose;
     io::ImageFileInfo info;
@@ -154,21 +155,47 @@ TEST(e2e, stamped_rose_reproduces_the_detail_seen_from_the_projector) {
         Baked b = bake_one(out, c.model, "details/tattoo_rose.png", c.box);
         ASSERT_EQ(b.error, "") << c.model;
         ASSERT_FALSE(b.result.outputs.empty()) << c.model;
+        // Rendered 4 x 4 times finer and averaged in linear light, as a renderer's anti-aliasing
+        // would: a render coarser than the texture that samples each pixel once aliases, and then
+        // measures the aliasing, not the stitch.
+        constexpr int kSuper = 4;
         test::OrthoView view;
         view.frame = c.box;
-        view.width = view.height = c.resolution;
-        const test::Render r =
+        view.width = view.height = c.resolution * kSuper;
+        const test::Render fine =
             test::render_ortho(b.result.model.scene, b.baked, Channel::BaseColor, view);
+        const std::vector<bool> fine_mask = visible_mask(fine, c.box, 0.5f);
+        Image colour = test::solid_image(c.resolution, c.resolution, 0, 0, 0);
+        std::vector<bool> mask(static_cast<std::size_t>(c.resolution) * c.resolution, true);
+        for (int y = 0; y < c.resolution; ++y) {
+            for (int x = 0; x < c.resolution; ++x) {
+                double acc[3] = {0, 0, 0};
+                for (int sy = 0; sy < kSuper; ++sy)
+                    for (int sx = 0; sx < kSuper; ++sx) {
+                        const std::size_t fi =
+                            static_cast<std::size_t>(y * kSuper + sy) * view.width + x * kSuper + sx;
+                        if (!fine_mask[fi]) mask[static_cast<std::size_t>(y) * c.resolution + x] = false;
+                        for (int ch = 0; ch < 3; ++ch)
+                            acc[ch] += test::decode_srgb8(fine.colour.pixels[fi * 4 + ch]);
+                    }
+                for (int ch = 0; ch < 3; ++ch) {
+                    const double l = acc[ch] / (kSuper * kSuper);
+                    const double e =
+                        l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+                    colour.pixels[(static_cast<std::size_t>(y) * c.resolution + x) * 4 + ch] =
+                        static_cast<std::uint8_t>(std::lround(e * 255.0));
+                }
+            }
+        }
         std::vector<bool> opaque;
         const Image expected = shrink_detail(rose, c.resolution, c.resolution, &opaque);
-        std::vector<bool> mask = visible_mask(r, c.box, 0.5f);
         std::size_t n = 0;
         for (std::size_t i = 0; i < mask.size(); ++i) {
             mask[i] = mask[i] && opaque[i];
             n += mask[i];
         }
         ASSERT_GT(n, static_cast<std::size_t>(c.resolution * c.resolution / 8)) << c.model;
-        const double db = test::psnr(r.colour, expected, mask);
+        const double db = test::psnr(colour, expected, mask);
         EXPECT_GE(db, c.min_psnr_db) << c.model << " over " << n << " pixels";
         std::printf("[ psnr     ] %s: %.1f dB over %zu pixels\n", c.model, db, n);
     }

@@ -161,6 +161,20 @@ inline constexpr int kBlendModeCount = 7;
 const char* blend_mode_name(BlendMode mode);
 bool parse_blend_mode(const std::string& name, BlendMode* out);
 
+// How the detail is resampled into a texel whose footprint covers several detail pixels
+// (docs/quality.md). Magnified details always take the bilinear sample at the texel centre.
+//   Sharp   the default: the detail projected onto the bilinear hat of each texel (a tent one
+//           texel in radius over the footprint), then the hat's inverse Gram filter across the
+//           texels of the same island, so the texture rendered with bilinear filtering is the
+//           least-squares fit of the detail. One mixed texel at a hard edge.
+//   Box     the mean of the detail over the texel's own footprint (a parallelogram).
+//   Mipmap  the mip-pyramid lookup of texstitch 1.0 (trilinear taps along the longer axis).
+//   Point   the bilinear detail at the texel centre, whatever the footprint (aliases).
+enum class DetailFilter : std::uint8_t { Sharp, Box, Mipmap, Point };
+inline constexpr int kDetailFilterCount = 4;
+const char* detail_filter_name(DetailFilter filter);
+bool parse_detail_filter(const std::string& name, DetailFilter* out);
+
 inline constexpr int kPaddingFill = -1;  // grow into the whole gutter
 
 struct StitchOptions {
@@ -186,6 +200,7 @@ struct StitchOptions {
     // Height details stamped into a normal map: the height of white over black, in percent of
     // the box's width.
     float bump_strength = 1.0f;
+    DetailFilter filter = DetailFilter::Sharp;
 };
 bool operator==(const StitchOptions& a, const StitchOptions& b);
 inline bool operator!=(const StitchOptions& a, const StitchOptions& b) {

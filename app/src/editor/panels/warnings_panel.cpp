@@ -36,6 +36,7 @@ bool warnings_panel(const PanelRect& where, const Document& doc, WarningsPanelSt
         const io::Project& p = doc.project();
         ImGui::PushID("errors");
         for (const auto& [i, e] : doc.stitch_errors()) {
+            if (i < 0 || static_cast<std::size_t>(i) >= p.stitches.size()) continue;
             ImGui::PushID(i);
             ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
             const std::string label = p.stitches[static_cast<std::size_t>(i)].name + ": " + e;
@@ -49,6 +50,11 @@ bool warnings_panel(const PanelRect& where, const Document& doc, WarningsPanelSt
         ImGui::PopID();
         const std::vector<int>& owners = doc.report_stitches();
         for (std::size_t r = 0; r < report.stitches.size(); ++r) {
+            // A report made before an undo or a delete may name a stitch that is gone: it is
+            // replaced by the next stitch; until then its warnings are not shown.
+            if (r >= owners.size() || owners[r] < 0 ||
+                static_cast<std::size_t>(owners[r]) >= p.stitches.size())
+                continue;
             const std::vector<Warning>& ws = report.stitches[r].warnings;
             ImGui::PushID(static_cast<int>(r));
             for (std::size_t w = 0; w < ws.size(); ++w) {
