@@ -76,6 +76,42 @@ class EditorWindow : public ::testing::Test {
         ImGui::GetIO().MouseDown[button] = false;
         frame();
     }
+    void click(glm::vec2 p) {
+        move(p);
+        press(ImGuiMouseButton_Left);
+        release(ImGuiMouseButton_Left);
+    }
+    // Window pixel of a scene point.
+    glm::vec2 on_screen(const glm::vec3& p) const {
+        const auto s = editor::to_screen(editor_->gizmo_view(), p);
+        EXPECT_TRUE(s.has_value());
+        return px(window(s.value_or(glm::vec2(0.0f))));
+    }
+    // A window pixel where the model's surface lies inside stitch i's box (on its stamp) and no
+    // handle of the selected stitch is.
+    glm::vec2 on_stamp_off_handles(int i) const {
+        const glm::mat3 r = glm::mat3_cast(box(i).rotation);
+        const engine::Viewport v = editor_->viewport();
+        const glm::vec2 origin(static_cast<float>(v.x), static_cast<float>(v.y));
+        for (float fy = 0.0f; fy <= 0.3f; fy += 0.1f) {
+            for (float fx = -0.3f; fx <= 0.3f; fx += 0.1f) {
+                const glm::vec2 p =
+                    on_screen(box(i).center + fx * box(i).size.x * r[0] + fy * box(i).size.y * r[1]);
+                const auto hit = hit_at(p);
+                if (!hit) continue;
+                const glm::vec3 local = glm::transpose(r) * (hit->point - box(i).center);
+                if (!glm::all(glm::lessThanEqual(glm::abs(local), 0.5f * box(i).size))) continue;
+                const int sel = editor_->selected();
+                if (sel >= 0 && editor::gizmo_hit(editor_->gizmo_mode(), box(sel),
+                                                  editor_->gizmo_view(),
+                                                  p - origin) != editor::GizmoHandle::None)
+                    continue;
+                return p;
+            }
+        }
+        ADD_FAILURE() << "no point of stitch " << i << "'s stamp off the handles";
+        return glm::vec2(0.0f);
+    }
     void drag(glm::vec2 from, glm::vec2 to, int button, int steps = 10) {
         move(from);
         press(button);
@@ -252,17 +288,78 @@ TEST_F(EditorWindow, surface_drag_puts_the_box_centre_on_the_surface_facing_out)
     const auto target = hit_at(to);
     ASSERT_TRUE(target.has_value());
     const std::size_t steps_before = editor_->document().undo_steps();
+    // A plain drag on the model moves nothing: placing needs Shift.
     drag(from, to, ImGuiMouseButton_Left);
+    EXPECT_EQ(box(0), before);
+    EXPECT_NE(editor_->status().find("Shift"), std::string::npos) << editor_->status();
+    ImGui::GetIO().KeyShift = true;
+    drag(from, to, ImGuiMouseButton_Left);
+    ImGui::GetIO().KeyShift = false;
     const Box after = box(0);
     EXPECT_NEAR(glm::length(after.center - target->point), 0.0f, 1e-5f);
     EXPECT_GT(glm::dot(glm::mat3_cast(after.rotation)[2], target->normal), 0.999f);
     EXPECT_EQ(after.size, before.size);
     EXPECT_EQ(editor_->document().undo_steps(), steps_before + 1);  // one step for one drag
     // Dragging where there is no model does not move it.
+    ImGui::GetIO().KeyShift = true;
     drag(glm::vec2(static_cast<float>(v.x) + 20.0f, static_cast<float>(v.y) + 60.0f),
          glm::vec2(static_cast<float>(v.x) + 30.0f, static_cast<float>(v.y) + 70.0f),
          ImGuiMouseButton_Left);
+    ImGui::GetIO().KeyShift = false;
     EXPECT_EQ(box(0).center, after.center);
+}
+
+// With the back mark selected, a click on the chest rose selects the rose and moves nothing (it
+// moved the back mark onto the chest); the nearest box along the ray wins, Tab cycles boxes that
+// overlap under the cursor, and a click on the stamp itself (inside its box) selects too.
+TEST_F(EditorWindow, a_click_on_a_box_or_its_stamp_selects_that_stitch_and_moves_nothing) {
+    open_sample();
+    ASSERT_EQ(editor_->selected(), 1);  // the back mark, the top of the stack
+    const io::Project before = editor_->document().project();
+    const std::size_t steps = editor_->document().undo_steps();
+    ASSERT_EQ(before.stitches[0].name, "chest rose");
+    // The camera looks at the front: the rose's box is on screen, the back mark behind it.
+    // Click the rose's stamp away from the back mark's handles (drawn over the chest).
+    const glm::vec2 rose = on_stamp_off_handles(0);
+    click(rose);
+    EXPECT_EQ(editor_->selected(), 0);
+    EXPECT_EQ(io::project_to_json(editor_->document().project()), io::project_to_json(before));
+    EXPECT_EQ(editor_->document().undo_steps(), steps);
+    EXPECT_NE(editor_->status().find("chest rose"), std::string::npos) << editor_->status();
+    // Select the back mark from the list, then click a point of the rose's stamp off its centre
+    // (a quarter of the box's width to its right, on the surface there).
+    editor_->select(1);
+    frame();
+    const glm::mat3 r = glm::mat3_cast(box(0).rotation);
+    const glm::vec2 aside = on_screen(box(0).center + 0.25f * box(0).size.x * r[0]);
+    const auto hit = hit_at(aside);
+    ASSERT_TRUE(hit.has_value());
+    const glm::vec3 local = glm::transpose(r) * (hit->point - box(0).center);
+    ASSERT_TRUE(glm::all(glm::lessThanEqual(glm::abs(local), 0.5f * box(0).size)));
+    click(aside);
+    EXPECT_EQ(editor_->selected(), 0);
+    EXPECT_EQ(io::project_to_json(editor_->document().project()), io::project_to_json(before));
+
+    // A duplicate sits in the same box: the click picks the top one, Tab the other, and back.
+    key('D', true);
+    ASSERT_EQ(editor_->document().project().stitches.size(), 3u);
+    editor_->select(2);  // the back mark
+    frame();
+    click(on_stamp_off_handles(0));
+    EXPECT_EQ(editor_->selected(), 1);  // the copy, above the rose in the stack
+    EXPECT_NE(editor_->status().find("Tab"), std::string::npos) << editor_->status();
+    key(editor::kKeyTab);
+    EXPECT_EQ(editor_->selected(), 0);
+    // (The back mark's deep box may reach the chest too: then it is the third along the ray.)
+    int presses = 0;
+    while (editor_->selected() != 1 && presses < 3) {
+        key(editor::kKeyTab);
+        ++presses;
+    }
+    EXPECT_EQ(editor_->selected(), 1);
+    EXPECT_LE(presses, 2);
+    EXPECT_EQ(box(1), before.stitches[0].box);
+    EXPECT_EQ(box(2), before.stitches[1].box);
 }
 
 TEST_F(EditorWindow, camera_follow_moves_the_cube_with_the_orbit_until_dropped) {

@@ -55,6 +55,49 @@ TEST(editor_pick, the_nearest_surface_wins_and_its_normal_faces_the_viewer) {
                      .has_value());
 }
 
+TEST(editor_pick, a_ray_enters_an_oriented_box_where_the_slabs_say) {
+    // A box 2 x 1 x 1 at (0, 0, -5), turned 90 degrees about Y: its 2-unit X runs along Z.
+    Box b;
+    b.center = {0.0f, 0.0f, -5.0f};
+    b.size = {2.0f, 1.0f, 1.0f};
+    b.rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
+    const editor::Ray down_z{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}};
+    const auto t = editor::ray_box(down_z, b);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_NEAR(*t, 4.0f, 1e-5f);  // the near face at z = -5 + 1
+    // 0.6 to the side: outside the half-width of 0.5 across the ray.
+    EXPECT_FALSE(editor::ray_box({{0.6f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}}, b).has_value());
+    EXPECT_TRUE(editor::ray_box({{0.4f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}}, b).has_value());
+    // Behind the origin: no hit; from inside: 0.
+    EXPECT_FALSE(editor::ray_box({{0.0f, 0.0f, -7.0f}, {0.0f, 0.0f, -1.0f}}, b).has_value());
+    const auto inside = editor::ray_box({{0.0f, 0.0f, -5.5f}, {0.0f, 0.0f, -1.0f}}, b);
+    ASSERT_TRUE(inside.has_value());
+    EXPECT_EQ(*inside, 0.0f);
+}
+
+TEST(editor_pick, the_nearest_box_along_the_ray_comes_first_and_the_surface_hides_boxes_behind) {
+    auto cube = [](float z, float side) {
+        Box b;
+        b.center = {0.0f, 0.0f, z};
+        b.size = glm::vec3(side);
+        return b;
+    };
+    const editor::Ray ray{{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}};
+    // Entries at 10 - (z + side / 2): 7.5, 9.5 (hidden: none), 5.5.
+    std::vector<std::optional<Box>> boxes = {cube(2.0f, 1.0f), std::nullopt, cube(0.0f, 1.0f),
+                                             cube(4.0f, 1.0f)};
+    EXPECT_EQ(editor::boxes_along_ray(ray, boxes, std::nullopt), (std::vector<int>{3, 0, 2}));
+    // A surface at distance 8 (z = 2) hides the box entered at 9.5, not the one around z = 2.
+    EXPECT_EQ(editor::boxes_along_ray(ray, boxes, 8.0f), (std::vector<int>{3, 0}));
+    // Two equal boxes: the later (higher in the stack) first.
+    boxes = {cube(0.0f, 1.0f), cube(0.0f, 1.0f)};
+    EXPECT_EQ(editor::boxes_along_ray(ray, boxes, std::nullopt), (std::vector<int>{1, 0}));
+    // A ray beside them all meets none.
+    EXPECT_TRUE(
+        editor::boxes_along_ray({{3.0f, 0.0f, 10.0f}, {0.0f, 0.0f, -1.0f}}, boxes, std::nullopt)
+            .empty());
+}
+
 TEST(editor_surface_drag, the_box_sits_on_the_surface_facing_its_normal_with_size_and_roll_kept) {
     const Scene scene = test::scene_of({test::cylinder(0.5f, 2.0f, 64)}, 8, 8);
     Box box = test::box_at({0, 0, 2}, {0.3f, 0.2f, 0.4f},

@@ -758,6 +758,17 @@ void Editor::panels() {
         viewport_window(l.viewport, in, ui_->viewport, camera_, box ? &*box : nullptr, &edit);
     if (edit.new_gesture) active_gesture_ = Gesture::None;
     if (moved) commit_box(selected_, *box, edit.gesture);
+    if (edit.select >= 0) {
+        select(edit.select);
+        std::string text = "Selected '" + selected_stitch()->name + "'";
+        if (edit.candidates > 1)
+            text += " (" + std::to_string(edit.candidates) +
+                    " boxes under the cursor: Tab selects the next)";
+        info(text + ". Drag a handle to move it, or Shift + drag on the model to place it there");
+    } else if (edit.place_hint) {
+        info("Shift + drag on the model places '" + selected_stitch()->name +
+             "' there (a plain click only selects)");
+    }
     if (edit.drop_cube) run(Command::DropCube);
 }
 

@@ -1,5 +1,6 @@
 #include "placement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -87,6 +88,46 @@ Box follow_camera(const Box& box, const engine::OrbitCamera& camera, float view_
     out.size.y = view_fraction * view_height;
     out.size.x = out.size.y * aspect;
     out.size.z = out.size.x * depth_ratio;
+    return out;
+}
+
+std::optional<float> ray_box(const Ray& ray, const Box& box) {
+    // The slab test in the box's own frame.
+    const glm::mat3 r = glm::mat3_cast(glm::normalize(box.rotation));
+    const glm::vec3 o = glm::transpose(r) * (ray.origin - box.center);
+    const glm::vec3 d = glm::transpose(r) * ray.direction;
+    const glm::vec3 half = 0.5f * glm::abs(box.size);
+    float t_in = -std::numeric_limits<float>::infinity();
+    float t_out = std::numeric_limits<float>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (std::fabs(d[a]) < 1e-12f) {
+            if (std::fabs(o[a]) > half[a]) return std::nullopt;
+            continue;
+        }
+        float t0 = (-half[a] - o[a]) / d[a], t1 = (half[a] - o[a]) / d[a];
+        if (t0 > t1) std::swap(t0, t1);
+        t_in = std::max(t_in, t0);
+        t_out = std::min(t_out, t1);
+    }
+    if (!(t_in <= t_out) || t_out < 0.0f) return std::nullopt;
+    return std::max(t_in, 0.0f);
+}
+
+std::vector<int> boxes_along_ray(const Ray& ray, const std::vector<std::optional<Box>>& boxes,
+                                 std::optional<float> surface_distance) {
+    std::vector<std::pair<float, int>> hits;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        if (!boxes[i]) continue;
+        const auto t = ray_box(ray, *boxes[i]);
+        if (!t || (surface_distance && *t > *surface_distance)) continue;
+        hits.emplace_back(*t, static_cast<int>(i));
+    }
+    // Nearest first; at equal distance the later stitch (higher in the stack) first.
+    std::sort(hits.begin(), hits.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first < b.first : a.second > b.second;
+    });
+    std::vector<int> out;
+    for (const auto& h : hits) out.push_back(h.second);
     return out;
 }
 

@@ -3,10 +3,12 @@
 //   place_on_surface  surface drag: the box sits on the surface, facing along its normal,
 //                     keeping its size and roll
 //   follow_camera     camera-follow mode (the paper's): the cube rides with the editing camera
+//   ray_box, boxes_along_ray   selecting a stitch by clicking its box or its stamp
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "texstitch/engine/camera.h"
 #include "texstitch/stitch.h"
@@ -41,5 +43,17 @@ Box place_on_surface(const Box& box, const SurfaceHit& hit);
 // on the camera's target. Its width and height are `view_fraction` of the view's height at the
 // target, keeping the box's aspect ratio and its depth relative to its width.
 Box follow_camera(const Box& box, const engine::OrbitCamera& camera, float view_fraction);
+
+// Where the ray enters the (oriented) box: the distance along it, 0 when the origin is inside;
+// nullopt when it misses the box or the box lies behind the origin.
+std::optional<float> ray_box(const Ray& ray, const Box& box);
+
+// A click's candidates: of `boxes` (nullopt: not pickable, e.g. hidden), those the ray enters
+// before `surface_distance` (the model's first surface along the ray; a box behind the surface
+// is hidden by it, but a box around the surface point, whose stamp the artist clicked, is
+// entered before it), nearest entry first; ties (a box inside another) keep the stack's top
+// first. Returns their indices.
+std::vector<int> boxes_along_ray(const Ray& ray, const std::vector<std::optional<Box>>& boxes,
+                                 std::optional<float> surface_distance);
 
 }  // namespace texstitch::editor

@@ -180,6 +180,10 @@ struct ViewportState {
     glm::vec2 last_mouse{0.0f};           // viewport pixels
     std::optional<GizmoDrag> gizmo;       // the handle being dragged
     GizmoHandle hot = GizmoHandle::None;  // the handle under the cursor
+    // The stitches whose boxes the last selecting click's ray met, nearest first, and which of
+    // them is selected: Tab selects the next.
+    std::vector<int> picked;
+    std::size_t pick = 0;
 };
 
 // What the viewport shows and reads, besides the camera and the box it edits.
@@ -197,13 +201,18 @@ struct ViewportEdit {
     Gesture gesture = Gesture::None;  // of the box's edit
     bool new_gesture = false;         // a handle or surface drag began: a new undo step
     bool drop_cube = false;           // a left click while following: Command::DropCube
+    int select = -1;                  // a click (or Tab) selected this stitch
+    int candidates = 0;               // how many boxes that click met
+    bool place_hint = false;          // a plain click on the model, on no box: say how to place
 };
 
 // The viewport's ImGui part, over the model the renderer draws there after the panels: the
 // navigation (orbit, pan, zoom: changes `camera`), the gizmo handles and the surface drag of the
 // selected stitch's box (*box, nullptr when none is selected), the handles drawn, and the
-// selected stitch's error and warnings along the top. Returns true when it changed *box; *edit
-// says as what.
+// selected stitch's error and warnings along the top. A plain left click selects the stitch
+// whose box (or stamp, which lies in its box) the cursor's ray meets first, Tab the next one
+// along that ray (edit->select); it never moves a box: surface drag is Shift + left drag.
+// Returns true when it changed *box; *edit says as what.
 bool viewport_window(const PanelRect& where, const ViewportInput& in, ViewportState& ui,
                      engine::OrbitCamera& camera, Box* box, ViewportEdit* edit);
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "editor/keys.h"
 #include "editor/panels/common.h"
 
 namespace texstitch::editor {
@@ -14,6 +15,27 @@ ImU32 axis_colour(int axis, bool hot) {
     const ImU32 c[3] = {IM_COL32(235, 70, 70, 255), IM_COL32(90, 210, 90, 255),
                         IM_COL32(80, 140, 255, 255)};
     return c[axis];
+}
+
+// A plain click: the stitch whose box the cursor's ray enters first (before the model's surface
+// hides it) is selected; the others along the ray wait for Tab.
+void select_under(const ViewportInput& in, const GizmoView& view, glm::vec2 mouse,
+                  ViewportState& ui, ViewportEdit* edit) {
+    const Ray ray = ray_through_pixel(view.camera, mouse.x, mouse.y, view.width, view.height);
+    const auto surface = pick_surface(in.doc->scene(), ray);
+    const auto& stitches = in.doc->project().stitches;
+    std::vector<std::optional<Box>> boxes(stitches.size());
+    for (std::size_t i = 0; i < stitches.size(); ++i)
+        if (stitches[i].visible || static_cast<int>(i) == in.selected) boxes[i] = stitches[i].box;
+    ui.picked = boxes_along_ray(ray, boxes, surface ? std::optional<float>(surface->distance)
+                                                    : std::nullopt);
+    ui.pick = 0;
+    if (!ui.picked.empty()) {
+        edit->select = ui.picked[0];
+        edit->candidates = static_cast<int>(ui.picked.size());
+    } else if (surface && in.selected >= 0) {
+        edit->place_hint = true;
+    }
 }
 
 // A press in the viewport while no drag is going on: starts one (ui.drag), or asks to drop the
@@ -37,9 +59,11 @@ void start_drag(const ViewportInput& in, const GizmoView& view, glm::vec2 mouse,
             ui.gizmo.emplace(in.mode, ui.hot, *box, view, mouse, in.keep_aspect);
             ui.drag = ViewportState::Drag::Gizmo;
             edit->new_gesture = true;
-        } else if (box) {
+        } else if (box && io.KeyShift) {
             ui.drag = ViewportState::Drag::Surface;
             edit->new_gesture = true;
+        } else {
+            select_under(in, view, mouse, ui, edit);
         }
     }
     ui.last_mouse = mouse;
@@ -203,6 +227,16 @@ bool viewport_window(const PanelRect& where, const ViewportInput& in, ViewportSt
     if (hovered && io.MouseWheel != 0.0f) camera.zoom(std::pow(0.9f, io.MouseWheel));
     if (hovered && ui.drag == ViewportState::Drag::None)
         start_drag(in, view, mouse, box, ui, &following, edit);
+    // Tab: the next box along the last selecting click's ray.
+    const int count = static_cast<int>(in.doc->project().stitches.size());
+    if (!io.WantTextInput && ui.picked.size() > 1 && ui.drag == ViewportState::Drag::None &&
+        ImGui::IsKeyPressed(kKeyTab, false)) {
+        ui.pick = (ui.pick + 1) % ui.picked.size();
+        if (ui.picked[ui.pick] < count) {
+            edit->select = ui.picked[ui.pick];
+            edit->candidates = static_cast<int>(ui.picked.size());
+        }
+    }
     if (ui.drag != ViewportState::Drag::None)
         changed = continue_drag(in, mouse, width, height, ui, camera, box, edit);
     if (box && !following)
