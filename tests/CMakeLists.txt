@@ -45,8 +45,9 @@ target_link_libraries(test_io PRIVATE texstitch_test_support texstitch::io nlohm
 gtest_discover_tests(test_io PROPERTIES LABELS "io" DISCOVERY_TIMEOUT 60)
 
 add_executable(test_e2e e2e/test_bake.cpp e2e/test_material_bake.cpp e2e/test_round_trip.cpp)
-target_compile_definitions(test_e2e PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
+target_compile_definitions(test_e2e PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}" TEXSTITCH_EXE="$<TARGET_FILE:texstitch>")
 target_link_libraries(test_e2e PRIVATE texstitch_bake texstitch_cpu_render texstitch_test_support nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
+add_dependencies(test_e2e texstitch)
 gtest_discover_tests(test_e2e PROPERTIES LABELS "e2e" DISCOVERY_TIMEOUT 60)
 
 add_executable(test_cli e2e/test_cli.cpp e2e/test_cli_args.cpp)
