@@ -56,11 +56,24 @@ TEST(project, saves_and_reloads_every_field) {
     s.options.target = Channel::Emissive;
     s.visible = false;
     s.box.rotation = glm::normalize(glm::quat(0.9f, 0.1f, 0.2f, 0.3f));
+    s.box.center = {0.1f, -2.5f, 1.0f / 3.0f};
+    s.options.opacity = 0.7f;
+    s.mask = "masks/m.png";
+    io::ProjectMap extra;
+    extra.kind = MapKind::Height;
+    extra.image = "h.png";
+    extra.opacity = 0.5f;
+    extra.blend = BlendMode::Max;
+    extra.strength = 2.5f;
+    s.maps.push_back(extra);
     test::TempDir dir;
     ASSERT_EQ(io::save_project(dir.file("p.json"), p), "");
     io::Project back;
     ASSERT_EQ(io::load_project(dir.file("p.json"), &back, nullptr), "");
-    EXPECT_EQ(io::project_to_json(back), io::project_to_json(p));
+    // Field by field: a field the writer dropped would vanish from both JSON texts alike.
+    EXPECT_EQ(back.directory, dir.path());
+    back.directory = p.directory;
+    EXPECT_TRUE(back == p) << io::project_to_json(back) << "\n" << io::project_to_json(p);
     EXPECT_EQ(back.stitches[0].options.padding, kPaddingFill);
     EXPECT_FALSE(back.stitches[0].visible);
 }

@@ -33,6 +33,11 @@ struct ProjectStitch {
     std::vector<ProjectMap> maps;  // further maps of the same stitch
     std::string mask;     // optional coverage mask for every map, relative to the project file
     bool visible = true;  // hidden stitches are kept but not baked
+    // Field by field (floats by value): what a round trip through the file must keep.
+    bool operator==(const ProjectStitch& o) const {
+        return name == o.name && detail == o.detail && box == o.box && options == o.options &&
+               maps == o.maps && mask == o.mask && visible == o.visible;
+    }
 };
 
 struct Project {
@@ -40,6 +45,11 @@ struct Project {
     std::string model;  // as written in the file
     std::vector<ProjectStitch> stitches;
     std::string directory;  // directory of the project file; relative paths resolve against it
+    // Every field, the directory included.
+    bool operator==(const Project& o) const {
+        return version == o.version && model == o.model && stitches == o.stitches &&
+               directory == o.directory;
+    }
 };
 
 inline constexpr int kProjectVersion = 1;
