@@ -14,10 +14,12 @@ ctest --test-dir build --output-on-failure -j "$JOBS"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTEXSTITCH_SANITIZE=ON -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$JOBS"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Everything but the GL tests, with leak detection (full stacks, for tests/lsan.supp to match).
+# Everything but the GL tests and the quality sweep (label quality: about 16 s of CPU in the
+# normal build, minutes in this unoptimised one; the judge's self-tests are label unit and run
+# here), with leak detection (full stacks, for tests/lsan.supp to match).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0 \
 LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE gl
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -LE "gl|quality"
 # The GL tests: memory errors in our engine are still caught; leak checking is off because the
 # GL driver (Mesa's llvmpipe and LLVM, not instrumented) keeps allocations past exit.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \

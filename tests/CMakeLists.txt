@@ -97,3 +97,19 @@ target_compile_definitions(test_editor PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOU
 target_link_libraries(test_editor PRIVATE texstitch_editor_core texstitch_test_support GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_editor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60
                      ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")
+
+# The render-back judge of issue 11 (support/render_judge.*, docs/quality.md): plain CPU code, no
+# GL, none of the stitch module's internals. Its self-tests are quick (label unit, so they also
+# run under the sanitizers); the sweep over every shared model is label quality.
+add_library(texstitch_render_judge STATIC support/render_judge.cpp)
+target_include_directories(texstitch_render_judge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texstitch_render_judge PUBLIC texstitch::stitch PRIVATE texstitch_warnings)
+
+add_executable(test_render_judge support/test_render_judge.cpp)
+target_link_libraries(test_render_judge PRIVATE texstitch_render_judge texstitch_test_support GTest::gtest_main texstitch_warnings)
+gtest_discover_tests(test_render_judge PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+add_executable(test_quality e2e/test_quality.cpp)
+target_compile_definitions(test_quality PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
+target_link_libraries(test_quality PRIVATE texstitch_render_judge texstitch::io GTest::gtest_main texstitch_warnings)
+gtest_discover_tests(test_quality PROPERTIES LABELS "quality" DISCOVERY_TIMEOUT 60)
