@@ -22,7 +22,7 @@ usage:
                  [--opacity F] [--blend MODE] [--angle-fade START,END] [--depth-fade F]
                  [--padding N|fill] [--name NAME] [--kind KIND] [--strength S]
                  [--normal-convention opengl|directx] [--map KIND=IMAGE]... [--mask IMAGE]
-                 [--filter sharp|box|mipmap|point]
+                 [--filter box|sharp|mipmap|point]
                                           bake one stitch without a project file
 
 bake options:
@@ -36,9 +36,9 @@ bake options:
   CHANNEL                baseColor (default), normal, metallicRoughness, occlusion, emissive,
                          height
   MODE                   over (default; also: replace), multiply, screen, overlay, add, max, min
-  --filter F             how a detail finer than the texture is resampled: sharp (default; the
-                         least-squares fit for bilinear rendering), box (the mean over each
-                         texel), mipmap (texstitch 1.0), point (one sample a texel)
+  --filter F             how a detail finer than the texture is resampled: box (default; the
+                         mean over each texel's footprint), sharp (the least-squares fit for
+                         bilinear rendering), mipmap (texstitch 1.0), point (one sample a texel)
   KIND                   what an image holds: baseColor, normal, height, roughness, metallic,
                          metallicRoughness, occlusion, emissive (--kind: the --detail image;
                          default: what --target holds)
@@ -221,7 +221,7 @@ const BakeOption kBakeOptions[] = {
      [](const std::string& v, BakeArgs* a) {
          return parse_blend_mode(v, &stitch_options(a).blend);
      }},
-    {"--filter", nullptr, "--filter must be sharp, box, mipmap or point",
+    {"--filter", nullptr, "--filter must be box, sharp, mipmap or point",
      [](const std::string& v, BakeArgs* a) {
          return parse_detail_filter(v, &stitch_options(a).filter);
      }},

@@ -17,7 +17,7 @@ namespace texstitch::io {
 namespace {
 
 constexpr const char* kBlendList = "over (or replace), multiply, screen, overlay, add, max or min";
-constexpr const char* kFilterList = "sharp, box, mipmap or point";
+constexpr const char* kFilterList = "box, sharp, mipmap or point";
 constexpr const char* kKindList =
     "baseColor, normal, height, roughness, metallic, metallicRoughness, occlusion or emissive";
 

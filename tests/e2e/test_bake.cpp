@@ -144,17 +144,17 @@ struct PsnrCase {
 // projector. Only opaque detail pixels on surfaces facing the projector within 60 degrees count.
 TEST(e2e, stamped_rose_reproduces_the_detail_seen_from_the_projector) {
     const PsnrCase cases[] = {
-        // Measured (anti-aliased render, see below) with the filters sharp / box / mipmap (1.0) /
-        // point: 42.6 / 46.7 / 42.0 / 44.3 dB. The bottle's 2048 texture is 2.8x coarser than the
+        // Measured (anti-aliased render, see below) with the filters box (the default) / sharp /
+        // mipmap (1.0) / point: 46.7 / 42.6 / 42.0 / 44.3 dB. The bottle's 2048 texture is 2.8x coarser than the
         // rose.
         {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.08f, 0.08f, 0.06f}),
-         128, 40.0},
-        // 38.1 / 43.2 / 40.2 / 37.3 dB on the chest, neck and arms (1024 texture).
+         128, 44.0},
+        // 43.2 / 38.1 / 40.2 / 37.3 dB on the chest, neck and arms (1024 texture).
         {"CesiumMan/glTF/CesiumMan.gltf", test::box_at({0, 1.1f, 0.15f}, {0.3f, 0.3f, 0.3f}), 64,
-         35.0},
-        // 43.5 / 49.1 / 45.7 / 45.8 dB: the Avocado's skin, 2048 texture, organic curvature.
-        {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.02f, 0.02f, 0.03f}), 128,
          40.0},
+        // 49.1 / 43.5 / 45.7 / 45.8 dB: the Avocado's skin, 2048 texture, organic curvature.
+        {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.02f, 0.02f, 0.03f}), 128,
+         46.0},
     };
     Image rose;
     io::ImageFileInfo info;

@@ -6,10 +6,12 @@
 // docs/quality.md). The table is printed; TEXSTITCH_JUDGE_DUMP=DIR writes each view's renders as
 // one PNG strip (reference | texstitch | point | supersampled).
 //
-// The acceptance margins of issue 11 are asserted only with TEXSTITCH_QUALITY_ASSERT=1 (or
-// kAssertAcceptance = true): today's filter does not meet them yet.
+// The filter's pooled margins (check_pooled) are always asserted. Issue 11's stricter per-row
+// margins are asserted only with TEXSTITCH_QUALITY_ASSERT=1 (or kAssertAcceptance = true): no
+// bake meets them on every row, not even the supersampled one (docs/quality.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,7 +29,7 @@ namespace {
 
 using namespace test::judge;
 
-// Switch on when the footprint filter lands (or run with TEXSTITCH_QUALITY_ASSERT=1).
+// Issue 11's per-row margins (or run with TEXSTITCH_QUALITY_ASSERT=1).
 constexpr bool kAssertAcceptance = false;
 
 bool assert_acceptance() {
@@ -176,8 +178,12 @@ void judge_model(const std::string& name, const std::string& path, std::vector<R
                 detail_kind == std::string("bold") ? bold_detail(n) : fine_detail(n, 3.0f * ratio);
             const LinearImage lin_detail = to_linear(detail, true, true);
 
-            // texstitch, through its public API with default options.
+            // texstitch, through its public API with default options (TEXSTITCH_JUDGE_FILTER
+            // names another filter to judge: sharp, box, mipmap or point).
             StitchLayer layer;
+            if (const char* f = std::getenv("TEXSTITCH_JUDGE_FILTER")) {
+                ASSERT_TRUE(parse_detail_filter(f, &layer.options.filter)) << f;
+            }
             DetailPyramid pyramid;
             ASSERT_EQ(prepare_detail(detail, detail_prepare_for(layer.options), &pyramid), "");
             layer.detail = &pyramid;
@@ -257,26 +263,68 @@ constexpr ModelCase kModels[] = {
     {"WaterBottle", "WaterBottle/glTF/WaterBottle.gltf"},
 };
 
-class quality : public ::testing::TestWithParam<ModelCase> {};
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
-TEST_P(quality, texstitch_against_point_and_supersampled_bakes) {
+// What the filter must hold, asserted always, pooled over every model and view of a detail at one
+// ratio (the median of 18 rows; single rows also carry effects that are not the filter: occlusion
+// along a tilted view, UV seams, the Duck's 20-texel box — docs/quality.md):
+//   ratio >= 1          texstitch within 0.5 dB of the 16-sample supersampled bake (Cycles at 16
+//                       samples), or better;
+//   fine, ratio >= 2    texstitch at least 2 dB above the point bake (Cycles at one sample), with
+//                       no more bad pixels than it;
+//   ratio < 1           texstitch (the plain bilinear sample) not below the point bake.
+void check_pooled(const std::vector<Row>& rows) {
+    for (const char* detail : {"bold", "fine"}) {
+        for (float ratio : kRatios) {
+            std::vector<double> vs_point, vs_ss, bad, bad_point;
+            for (const Row& r : rows) {
+                if (r.detail != detail || r.ratio != ratio) continue;
+                vs_point.push_back(r.texstitch.psnr - r.point.psnr);
+                vs_ss.push_back(r.texstitch.psnr - r.supersampled.psnr);
+                bad.push_back(r.texstitch.bad_share);
+                bad_point.push_back(r.point.bad_share);
+            }
+            ASSERT_FALSE(vs_point.empty());
+            const std::string where = std::string(detail) + " ratio " + std::to_string(ratio);
+            std::printf("pooled %s: texstitch - point %+.2f dB, - supersampled %+.2f dB (medians "
+                        "of %zu rows), bad %.1f %% vs point %.1f %%\n",
+                        where.c_str(), median(vs_point), median(vs_ss), vs_point.size(),
+                        100.0 * median(bad), 100.0 * median(bad_point));
+            if (ratio < 1.0f) {
+                EXPECT_GE(median(vs_point), -0.1) << where;
+                continue;
+            }
+            EXPECT_GE(median(vs_ss), -0.5) << where;
+            if (std::string(detail) == "fine" && ratio >= 2.0f) {
+                EXPECT_GE(median(vs_point), 2.0) << where;
+                EXPECT_LE(median(bad), median(bad_point)) << where;
+            }
+        }
+    }
+}
+
+// One test over all models, so the pooled margins can be checked at the end.
+TEST(quality, texstitch_against_point_and_supersampled_bakes) {
     std::vector<Row> rows;
-    judge_model(GetParam().name, GetParam().path, &rows);
-    ASSERT_EQ(rows.size(), 2u * 4u * 3u);
-    print_table(rows);
-    // The baselines themselves must be sane: the supersampled bake never far below the point
-    // bake on minified details, and every bake far above an unchanged texture would score.
+    for (const ModelCase& m : kModels) {
+        std::vector<Row> model_rows;
+        judge_model(m.name, m.path, &model_rows);
+        ASSERT_EQ(model_rows.size(), 2u * 4u * 3u) << m.name;
+        print_table(model_rows);
+        rows.insert(rows.end(), model_rows.begin(), model_rows.end());
+    }
+    // The baselines themselves must be sane: every bake far above an unchanged texture's score.
     for (const Row& r : rows) {
         EXPECT_GT(r.point.psnr, 10.0) << r.model << " " << r.detail << " " << r.view;
         EXPECT_GT(r.supersampled.psnr, 10.0) << r.model << " " << r.detail << " " << r.view;
     }
+    check_pooled(rows);
     if (assert_acceptance()) check_acceptance(rows);
 }
-
-INSTANTIATE_TEST_SUITE_P(models, quality, ::testing::ValuesIn(kModels),
-                         [](const ::testing::TestParamInfo<ModelCase>& p) {
-                             return std::string(p.param.name);
-                         });
 
 }  // namespace
 }  // namespace texstitch

@@ -163,11 +163,13 @@ bool parse_blend_mode(const std::string& name, BlendMode* out);
 
 // How the detail is resampled into a texel whose footprint covers several detail pixels
 // (docs/quality.md). Magnified details always take the bilinear sample at the texel centre.
-//   Sharp   the default: the detail projected onto the bilinear hat of each texel (a tent one
+//   Box     the default: the mean of the detail over the texel's own footprint (a parallelogram),
+//           integrated by taps two a pixel on the finest mip level that needs at most 8 a side.
+//   Sharp   the detail projected onto the bilinear hat of each texel (a tent one
 //           texel in radius over the footprint), then the hat's inverse Gram filter across the
 //           texels of the same island, so the texture rendered with bilinear filtering is the
-//           least-squares fit of the detail. One mixed texel at a hard edge.
-//   Box     the mean of the detail over the texel's own footprint (a parallelogram).
+//           least-squares fit of the detail, clamped where it overshoots. Measured below Box by the
+//           render-back judge (docs/quality.md): its ringing costs more than its sharpness gains.
 //   Mipmap  the mip-pyramid lookup of texstitch 1.0 (trilinear taps along the longer axis).
 //   Point   the bilinear detail at the texel centre, whatever the footprint (aliases).
 enum class DetailFilter : std::uint8_t { Sharp, Box, Mipmap, Point };
@@ -200,7 +202,7 @@ struct StitchOptions {
     // Height details stamped into a normal map: the height of white over black, in percent of
     // the box's width.
     float bump_strength = 1.0f;
-    DetailFilter filter = DetailFilter::Sharp;
+    DetailFilter filter = DetailFilter::Box;
 };
 bool operator==(const StitchOptions& a, const StitchOptions& b);
 inline bool operator!=(const StitchOptions& a, const StitchOptions& b) {
