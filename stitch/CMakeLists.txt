@@ -17,7 +17,8 @@ add_library(texstitch_stitch
   src/live_preview.cpp
   src/tangents.cpp
   src/welded_surface.cpp
-  src/exponential_map.cpp)
+  src/exponential_map.cpp
+  src/wrap_projection.cpp)
 add_library(texstitch::stitch ALIAS texstitch_stitch)
 target_include_directories(texstitch_stitch PUBLIC include PRIVATE src)
 target_link_libraries(texstitch_stitch PUBLIC glm::glm PRIVATE Threads::Threads texstitch_warnings)

@@ -21,6 +21,7 @@ add_executable(test_stitch
   stitch/test_report.cpp
   stitch/test_normals.cpp
   stitch/test_live_preview.cpp
+  stitch/test_wrap_projection.cpp
   stitch/test_stitch.cpp)
 target_link_libraries(test_stitch PRIVATE texstitch_test_support texstitch_stitch_internal GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_stitch PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)

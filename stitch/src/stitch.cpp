@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <thread>
 
 #include "report.h"
@@ -120,12 +121,34 @@ internal::ImageState& Stitcher::Impl::state(int image) {
     return s;
 }
 
+const internal::WeldedSurface& Stitcher::Impl::surface() {
+    if (!welded) {
+        welded = std::make_unique<internal::WeldedSurface>(
+            internal::weld_surface(geo.positions.data(), geo.triangle_count));
+    }
+    return *welded;
+}
+
+const internal::WrapMap& Stitcher::Impl::wrap(const Box& box, const BoxFrame& frame) {
+    if (!wrap_valid || box != wrap_box) {
+        internal::compute_wrap_map(&wrap_map, surface(), frame);
+        wrap_box = box;
+        wrap_valid = true;
+    }
+    return wrap_map;
+}
+
 const std::vector<SelectedFace>& Stitcher::Impl::faces_in_box(const Box& box,
-                                                              const BoxFrame& frame) {
-    const bool same = selection_valid && box == selection_box;
+                                                              const BoxFrame& frame,
+                                                              Projection projection) {
+    const bool same =
+        selection_valid && box == selection_box && projection == selection_projection;
     if (!same) {
-        selection = internal::select_faces(geo, frame, -1);
+        selection = projection == Projection::Wrap
+                        ? internal::select_wrapped_faces(geo, frame, wrap(box, frame), surface())
+                        : internal::select_faces(geo, frame, -1);
         selection_box = box;
+        selection_projection = projection;
         selection_valid = true;
     }
     return selection;
@@ -138,7 +161,7 @@ std::vector<ImageRect> Stitcher::Impl::plan(const StitchLayer& layer) {
     const int channel = static_cast<int>(layer.options.target);
     const internal::Geometry::ChannelUv& ch = geo.channels[channel];
     if (ch.image.empty()) return out;
-    for (const SelectedFace& f : faces_in_box(layer.box, frame)) {
+    for (const SelectedFace& f : faces_in_box(layer.box, frame, layer.options.projection)) {
         if (ch.image[f.triangle] < 0 || (layer.options.facing && !f.facing)) continue;
         const int image = ch.image[f.triangle];
         const ImageSize size = geo.image_sizes[static_cast<std::size_t>(image)];
@@ -169,7 +192,20 @@ Stitcher::Impl::StampingFaces Stitcher::Impl::stamping_faces(const BoxFrame& fra
     StampingFaces faces;
     faces.facing = opt.facing;
     // Every face in the box occludes; those with a texture in the target channel are stamped.
-    faces.in_box = &faces_in_box(layer.box, frame);
+    // Wrap: the wrapped faces (no facing, no occlusion), and the map's warnings.
+    faces.in_box = &faces_in_box(layer.box, frame, opt.projection);
+    if (opt.projection == Projection::Wrap) {
+        const internal::WrapMap& map = wrap(layer.box, frame);
+        if (!map.report.error.empty()) {
+            Warning w;
+            w.kind = WarningKind::NothingHit;
+            w.message = map.report.error;
+            report->warnings.push_back(std::move(w));
+            report->status = StitchStatus::NothingHit;
+            return faces;
+        }
+        internal::wrap_warnings(geo, frame, map, surface(), &report->warnings);
+    }
     if (!ch.image.empty()) {
         for (const SelectedFace& f : *faces.in_box) {
             if (ch.image[f.triangle] >= 0) faces.selected.push_back(f);
@@ -265,20 +301,36 @@ StitchReport Stitcher::Impl::stamp(std::vector<Image>& images, const StitchLayer
                                    const std::vector<ImageRect>* clip) {
     StitchReport report;
     if (!check_layer(layer, &report)) return report;
-    const StitchOptions& opt = layer.options;
+    // Wrap: a sticker goes round the arm, so nothing faces away and nothing occludes.
+    const bool wrap = layer.options.projection == Projection::Wrap;
+    StitchLayer wrapped;
+    if (wrap) {
+        wrapped = layer;
+        wrapped.options.facing = false;
+        wrapped.options.occlusion = false;
+    }
+    const StitchLayer& applied = wrap ? wrapped : layer;
+    const StitchOptions& opt = applied.options;
     const int channel = static_cast<int>(opt.target);
     const BoxFrame frame = internal::make_box_frame(layer.box);
-    const StampingFaces faces = stamping_faces(frame, layer, &report);
+    const StampingFaces faces = stamping_faces(frame, applied, &report);
     if (faces.selected.empty()) return report;
     if (opt.opacity <= 0.0f) {  // stamps nothing: leave every texel as it is
         report.status = StitchStatus::NothingStamped;
         return report;
     }
-    build_depth_map(frame, faces, layer);
+    build_depth_map(frame, faces, applied);
     const DetailPyramid::Level& l0 = layer.detail->levels[0];
-    const internal::BoxProjection projection(frame, l0.width, l0.height);
+    const internal::BoxProjection box_projection(frame, l0.width, l0.height);
+    std::unique_ptr<internal::WrapProjection> wrap_projection;
+    if (wrap) {
+        wrap_projection = std::make_unique<internal::WrapProjection>(
+            wrap_map, surface(), frame, l0.width, l0.height);
+    }
+    const internal::DetailProjection& projection =
+        wrap ? static_cast<const internal::DetailProjection&>(*wrap_projection) : box_projection;
     const internal::PreparedLayer prepared =
-        prepare_layer(geo, frame, layer, projection, depth_map);
+        prepare_layer(geo, frame, applied, projection, depth_map);
     internal::TargetImage target;
     for (int image : faces.images) {
         if (!target_image(images, image, opt, clip, &target, &report)) return report;

@@ -2,6 +2,7 @@
 // Stitcher::Impl::stamp. LivePreview, a friend of Stitcher, works on it too (live_preview.cpp).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "image_state.h"
 #include "occlusion.h"
 #include "texstitch/stitch.h"
+#include "wrap_projection.h"
 
 namespace texstitch {
 
@@ -28,11 +30,23 @@ struct Stitcher::Impl {
     std::vector<internal::FaceSetup> face_setups;
 
     // The faces in the last box asked about (plan() then stamp() of the same box select once).
+    // Wrap: the wrapped faces (select_wrapped_faces), box space corners wrapped.
     std::vector<internal::SelectedFace> selection;
     Box selection_box;
+    Projection selection_projection = Projection::Box;
     bool selection_valid = false;
     const std::vector<internal::SelectedFace>& faces_in_box(const Box& box,
-                                                            const internal::BoxFrame& frame);
+                                                            const internal::BoxFrame& frame,
+                                                            Projection projection);
+
+    // Wrap projection: the scene's welded surface, built on first use (once per scene), and the
+    // wrap map of the last box asked about (a drag recomputes it once per new box).
+    std::unique_ptr<internal::WeldedSurface> welded;
+    internal::WrapMap wrap_map;
+    Box wrap_box;
+    bool wrap_valid = false;
+    const internal::WeldedSurface& surface();
+    const internal::WrapMap& wrap(const Box& box, const internal::BoxFrame& frame);
 
     // The state of `image`, its coverage and masks built on first use.
     internal::ImageState& state(int image);

@@ -129,7 +129,20 @@ bool operator==(const StitchOptions& a, const StitchOptions& b) {
            a.facing == b.facing && a.occlusion == b.occlusion &&
            a.angle_fade_start == b.angle_fade_start && a.angle_fade_end == b.angle_fade_end &&
            a.depth_fade == b.depth_fade && a.padding == b.padding && a.source == b.source &&
-           a.normal_directx == b.normal_directx && a.bump_strength == b.bump_strength;
+           a.normal_directx == b.normal_directx && a.bump_strength == b.bump_strength &&
+           a.projection == b.projection;
+}
+
+const char* projection_name(Projection projection) {
+    return projection == Projection::Wrap ? "wrap" : "box";
+}
+
+bool parse_projection(const std::string& name, Projection* out) {
+    if (name == "box" || name == "wrap") {
+        *out = name == "wrap" ? Projection::Wrap : Projection::Box;
+        return true;
+    }
+    return false;
 }
 
 const char* channel_name(Channel channel) {
@@ -178,6 +191,10 @@ const char* warning_kind_name(WarningKind kind) {
             return "low-texel-density";
         case WarningKind::NothingStamped:
             return "nothing-stamped";
+        case WarningKind::WrapFolded:
+            return "wrap-folded";
+        case WarningKind::WrapDisconnected:
+            return "wrap-disconnected";
     }
     return "unknown";
 }
@@ -262,6 +279,8 @@ std::string validate_layer(const Box& box, const StitchOptions& o) {
     }
     if (!(std::isfinite(o.bump_strength) && o.bump_strength >= 0.0f && o.bump_strength <= 1000.0f))
         return "'strength' must lie in [0, 1000]";
+    if (o.projection != Projection::Box && o.projection != Projection::Wrap)
+        return "'projection' must be \"box\" or \"wrap\"";
     return {};
 }
 

@@ -11,8 +11,9 @@
 //   compositing        step 6: blend modes in linear light, written in the target's encoding
 //   seam_padding       grow the stamp into the gutter, never into another island
 //   report             step 7: faces, texels and the warnings an artist needs
-// detail_projection.h is the interface "face point -> detail (s, t)" that box_projection
-// implements; image_state keeps per-image coverage and lookups between stitches; stitch.cpp
+// detail_projection.h is the interface "face point -> detail (s, t)" that box_projection and
+// wrap_projection implement (wrap: welded_surface and exponential_map give the geodesic polar
+// coordinates, wrap_projection the faces and the affine map per face); image_state keeps per-image coverage and lookups between stitches; stitch.cpp
 // chains the stages (Stitcher::Impl::stamp); live_preview.cpp re-stitches incrementally.
 #pragma once
 
@@ -112,6 +113,9 @@ enum class WarningKind : std::uint8_t {
     SharedTexels,     // stamped texels are also used by faces that were not stamped
     LowTexelDensity,  // the target is much coarser than the detail: the stamp will blur
     NothingStamped,   // faces were hit but every one was rejected (facing, occlusion, fades)
+    // Wrap projection only:
+    WrapFolded,        // the wrapped detail overlaps itself there; those faces are not stamped
+    WrapDisconnected,  // faces in the box not connected to the anchor's surface: not stamped
 };
 const char* warning_kind_name(WarningKind kind);  // "nothing-hit", ...
 
@@ -182,7 +186,7 @@ struct StitchLayer {
 
 // Checks a box and options: finite values, positive size, unit-length rotation (within 1e-3),
 // opacity in [0,1], fade angles in [0,180], depth fade in [0,1], padding >= -1, a source kind
-// that fits the target, bump strength in [0,1000].
+// that fits the target, bump strength in [0,1000], a known projection.
 // Returns "" or a sentence naming the field.
 std::string validate_layer(const Box& box, const StitchOptions& options);
 

@@ -163,6 +163,16 @@ bool parse_blend_mode(const std::string& name, BlendMode* out);
 
 inline constexpr int kPaddingFill = -1;  // grow into the whole gutter
 
+// How a face point becomes a detail point (docs/stitch-contract.md, "Projection").
+//   Box   the paper's projector: straight along the box's -Z, s = x / w + 0.5 of the box-space x.
+//   Wrap  a sticker: the detail laid onto the surface by geodesic polar coordinates around the
+//         anchor (the first surface on the ray from the centre of the front face along -Z), so
+//         lengths along the surface are kept; facing and occlusion do not apply (docs/wrap.md).
+enum class Projection : std::uint8_t { Box, Wrap };
+inline constexpr int kProjectionCount = 2;
+const char* projection_name(Projection projection);  // "box", "wrap"
+bool parse_projection(const std::string& name, Projection* out);
+
 struct StitchOptions {
     Channel target = Channel::BaseColor;
     float opacity = 1.0f;  // 0..1
@@ -186,6 +196,9 @@ struct StitchOptions {
     // Height details stamped into a normal map: the height of white over black, in percent of
     // the box's width.
     float bump_strength = 1.0f;
+    // Box: the paper's projector. Wrap: the detail follows the surface from the anchor; facing
+    // and occlusion are then ignored (a sticker goes round the arm).
+    Projection projection = Projection::Box;
 };
 bool operator==(const StitchOptions& a, const StitchOptions& b);
 inline bool operator!=(const StitchOptions& a, const StitchOptions& b) {
