@@ -22,7 +22,7 @@ usage:
                  [--opacity F] [--blend MODE] [--angle-fade START,END] [--depth-fade F]
                  [--padding N|fill] [--name NAME] [--kind KIND] [--strength S]
                  [--normal-convention opengl|directx] [--map KIND=IMAGE]... [--mask IMAGE]
-                                          bake one stitch without a project file
+                 [--projection box|wrap]  bake one stitch without a project file
 
 bake options:
   -o, --out DIR          folder for the stitched textures (created if missing); each changed
@@ -43,6 +43,9 @@ bake options:
   --map KIND=IMAGE       one more map of the same stitch, landing in the channel KIND names
                          (a height map: the height texture, and the normal map as relief)
   --mask IMAGE           coverage for every map: its alpha, or its grey when it has none
+  --projection box|wrap  box (default): straight along the box's -Z, as the paper; wrap: the
+                         detail follows the surface like a sticker from the point the box's
+                         centre aims at (facing and occlusion then do not apply)
 
 exit codes:
   0  baked (warnings, if any, on standard error)
@@ -228,6 +231,10 @@ const BakeOption kBakeOptions[] = {
     {"--depth-fade", nullptr, "--depth-fade must be a number",
      [](const std::string& v, BakeArgs* a) {
          return parse_floats(v, 1, &stitch_options(a).depth_fade);
+     }},
+    {"--projection", nullptr, "--projection must be box or wrap",
+     [](const std::string& v, BakeArgs* a) {
+         return parse_projection(v, &stitch_options(a).projection);
      }},
     {"--padding", nullptr, "--padding needs a texel count or 'fill'",
      [](const std::string& v, BakeArgs* a) {

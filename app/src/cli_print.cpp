@@ -16,9 +16,10 @@ json warning_json(const Warning& w) {
     j["kind"] = warning_kind_name(w.kind);
     j["message"] = w.message;
     if (w.image >= 0) j["image"] = w.image;
-    if (w.kind == WarningKind::SharedTexels) {
+    const bool wrap = w.kind == WarningKind::WrapFolded || w.kind == WarningKind::WrapDisconnected;
+    if (w.kind == WarningKind::SharedTexels || wrap) {
         j["faces"] = w.face_count;
-        j["texels"] = w.texel_count;
+        if (!wrap) j["texels"] = w.texel_count;
         j["where"] = {w.where.x, w.where.y, w.where.z};
         j["boundsMin"] = {w.where_min.x, w.where_min.y, w.where_min.z};
         j["boundsMax"] = {w.where_max.x, w.where_max.y, w.where_max.z};

@@ -754,6 +754,9 @@ void Renderer::draw(const OrbitCamera& camera, const Viewport& vp, const ViewSet
             add_line(lines, tip,
                      tip + r * glm::vec3(0.0f, static_cast<float>(s) * head, 2.0f * head), arrow);
         }
+        // A wrap stitch's outline on the surface, in the front face's colour.
+        for (std::size_t i = 0; i + 1 < o.outline.size(); i += 2)
+            add_line(lines, o.outline[i], o.outline[i + 1], edge);
         glDisable(GL_DEPTH_TEST);
         m.use_overlay(vpm, 0, 0, glm::vec4(1.0f));
         m.draw_stream(GL_LINES, lines);

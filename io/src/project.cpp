@@ -123,7 +123,7 @@ struct Parser {
             "name",      "detail",           "target",  "center",    "rotation",
             "size",      "opacity",          "facing",  "occlusion", "blend",
             "angleFade", "depthFade",        "padding", "visible",   "kind",
-            "strength",  "normalConvention", "maps",    "mask"};
+            "strength",  "normalConvention", "maps",    "mask",      "projection"};
         warn_unknown(s, at + ".", known);
         std::string e;
         out->name = "stitch " + std::to_string(index + 1);
@@ -170,6 +170,14 @@ struct Parser {
             if (!(e = string(s["blend"], at + ".blend", &b)).empty()) return e;
             if (!parse_blend_mode(b, &o.blend))
                 return fail(at + ".blend", "is '" + b + "'; expected " + kBlendList);
+        }
+        if (s.contains("projection")) {
+            std::string p;
+            if (!(e = string(s["projection"], at + ".projection", &p)).empty()) return e;
+            if (!parse_projection(p, &o.projection))
+                return fail(at + ".projection",
+                            "is '" + p + "'; expected box (straight along -Z) or wrap (follows "
+                                         "the surface)");
         }
         if (s.contains("kind")) {
             std::string k;
@@ -296,6 +304,7 @@ std::string project_to_json(const Project& project) {
         j["center"] = {b.center.x, b.center.y, b.center.z};
         j["rotation"] = {b.rotation.x, b.rotation.y, b.rotation.z, b.rotation.w};
         j["size"] = {b.size.x, b.size.y, b.size.z};
+        j["projection"] = projection_name(o.projection);
         j["opacity"] = o.opacity;
         j["facing"] = o.facing;
         j["occlusion"] = o.occlusion;

@@ -396,6 +396,18 @@ FaceRef Stitcher::face(std::size_t triangle) const {
     return impl_->geo.faces[triangle];
 }
 
+std::vector<glm::vec3> Stitcher::wrap_outline(const Box& box) {
+    std::vector<glm::vec3> out;
+    StitchOptions o;
+    o.projection = Projection::Wrap;
+    if (!validate_layer(box, o).empty()) return out;
+    const BoxFrame frame = internal::make_box_frame(box);
+    const internal::WrapMap& map = impl_->wrap(box, frame);
+    if (map.report.error.empty())
+        internal::wrap_outline(impl_->geo, frame, map, impl_->surface(), &out);
+    return out;
+}
+
 const std::vector<Coverage>& Stitcher::coverage(int image) {
     return impl_->state(image).coverage;
 }

@@ -1,6 +1,7 @@
 #include "wrap_projection.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "face_setup.h"
 
@@ -53,6 +54,49 @@ std::vector<SelectedFace> select_wrapped_faces(const Geometry& g, const BoxFrame
         out.push_back(f);
     }
     return out;
+}
+
+void wrap_outline(const Geometry& g, const BoxFrame& frame, const WrapMap& map,
+                  const WeldedSurface& surface, std::vector<glm::vec3>* out) {
+    out->clear();
+    const glm::vec2 half(frame.half);
+    for (const SelectedFace& f : select_wrapped_faces(g, frame, map, surface)) {
+        const glm::vec3* p = &g.positions[static_cast<std::size_t>(f.triangle) * 3];
+        // The four border lines: coordinate `axis` equal to `at`, the other within its half.
+        for (int line = 0; line < 4; ++line) {
+            const int axis = line / 2, other = 1 - axis;
+            const float at = (line % 2 ? 1.0f : -1.0f) * half[axis];
+            // Where the face's edges cross the line: parameter along edge k -> k + 1.
+            glm::vec2 xy[2];
+            glm::vec3 pos[2];
+            int n = 0;
+            for (int k = 0; k < 3 && n < 2; ++k) {
+                const int k1 = (k + 1) % 3;
+                const float a = f.box[k][axis] - at, b = f.box[k1][axis] - at;
+                if ((a < 0.0f) == (b < 0.0f) || a == b) continue;
+                const float t = a / (a - b);
+                xy[n] = glm::vec2(f.box[k]) + t * (glm::vec2(f.box[k1]) - glm::vec2(f.box[k]));
+                pos[n] = p[k] + t * (p[k1] - p[k]);
+                ++n;
+            }
+            if (n < 2) continue;
+            // Clip the crossing to the rectangle's side (the other coordinate within its half).
+            float t0 = 0.0f, t1 = 1.0f;
+            const float u0 = xy[0][other], du = xy[1][other] - xy[0][other];
+            const float lim = half[other];
+            if (du != 0.0f) {
+                float ta = (-lim - u0) / du, tb = (lim - u0) / du;
+                if (ta > tb) std::swap(ta, tb);
+                t0 = std::max(t0, ta);
+                t1 = std::min(t1, tb);
+            } else if (std::fabs(u0) > lim) {
+                continue;
+            }
+            if (!(t0 < t1)) continue;
+            out->push_back(pos[0] + t0 * (pos[1] - pos[0]));
+            out->push_back(pos[0] + t1 * (pos[1] - pos[0]));
+        }
+    }
 }
 
 namespace {

@@ -44,6 +44,12 @@ class WrapProjection final : public DetailProjection {
 std::vector<SelectedFace> select_wrapped_faces(const Geometry& g, const BoxFrame& frame,
                                                const WrapMap& map, const WeldedSurface& surface);
 
+// Where the detail lands: the border of the detail rectangle (|x| = w/2 or |y| = h/2 of the map)
+// traced over the faces select_wrapped_faces stamps, as scene-space line segments (two points
+// each, in `out`). The editor draws it so the artist sees the wrapped front face.
+void wrap_outline(const Geometry& g, const BoxFrame& frame, const WrapMap& map,
+                  const WeldedSurface& surface, std::vector<glm::vec3>* out);
+
 // The map's warnings for the artist, as report warnings: WrapFolded for folded faces that meet
 // the detail, WrapDisconnected for faces in the box that the wrap cannot reach from the anchor,
 // each naming its faces (at most kMaxWarningFaces) and where they are.

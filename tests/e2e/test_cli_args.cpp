@@ -48,6 +48,8 @@ TEST(cli_args, every_bake_option_lands_in_its_field) {
                                     "0.5",
                                     "--padding",
                                     "fill",
+                                    "--projection",
+                                    "wrap",
                                     "--threads",
                                     "3",
                                     "--gltf",
@@ -89,6 +91,7 @@ TEST(cli_args, every_bake_option_lands_in_its_field) {
     EXPECT_EQ(o.angle_fade_end, 80.0f);
     EXPECT_EQ(o.depth_fade, 0.5f);
     EXPECT_EQ(o.padding, kPaddingFill);
+    EXPECT_EQ(o.projection, Projection::Wrap);
     ASSERT_EQ(s.stitch.maps.size(), 1u);
     EXPECT_EQ(s.stitch.maps[0].kind, MapKind::Roughness);
     EXPECT_EQ(s.stitch.maps[0].image, "r.png");
@@ -130,6 +133,7 @@ TEST(cli_args, bake_usage_errors_come_in_the_order_the_parser_meets_them) {
     EXPECT_EQ(error({"-o"}), "-o needs a folder");
     EXPECT_EQ(error({"--map", "auto=x.png"}), "--map must be KIND=IMAGE, e.g. normal=scar_n.png");
     EXPECT_EQ(error({"--mask", ""}), "--mask needs an image file");
+    EXPECT_EQ(error({"--projection", "cylinder"}), "--projection must be box or wrap");
     Args with = single;
     with.push_back("p.json");
     EXPECT_EQ(error(with), "give either a project file or --model/--detail, not both");

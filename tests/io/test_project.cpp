@@ -39,6 +39,7 @@ TEST(project, reads_the_contract_example_with_its_defaults) {
     EXPECT_TRUE(s.options.occlusion);
     EXPECT_EQ(s.options.blend, BlendMode::Over);
     EXPECT_EQ(s.options.padding, 16);
+    EXPECT_EQ(s.options.projection, Projection::Box);
     EXPECT_EQ(io::resolve_path(p, s.detail), "/proj/details/tattoo.png");
 }
 
@@ -54,6 +55,7 @@ TEST(project, saves_and_reloads_every_field) {
     s.options.depth_fade = 0.25f;
     s.options.padding = kPaddingFill;
     s.options.target = Channel::Emissive;
+    s.options.projection = Projection::Wrap;
     s.visible = false;
     s.box.rotation = glm::normalize(glm::quat(0.9f, 0.1f, 0.2f, 0.3f));
     test::TempDir dir;
@@ -62,6 +64,8 @@ TEST(project, saves_and_reloads_every_field) {
     ASSERT_EQ(io::load_project(dir.file("p.json"), &back, nullptr), "");
     EXPECT_EQ(io::project_to_json(back), io::project_to_json(p));
     EXPECT_EQ(back.stitches[0].options.padding, kPaddingFill);
+    EXPECT_EQ(back.stitches[0].options.projection, Projection::Wrap);
+    EXPECT_NE(io::project_to_json(back).find("\"projection\": \"wrap\""), std::string::npos);
     EXPECT_FALSE(back.stitches[0].visible);
 }
 
@@ -106,6 +110,10 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
          "'strength' must lie in [0, 1000]"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "normalConvention": "up"}]})",
          "normalConvention is 'up'"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "projection": "sphere"}]})",
+         "stitches[0].projection is 'sphere'; expected box (straight along -Z) or wrap"},
+        {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "projection": 1}]})",
+         "stitches[0].projection must be a string"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": {}}]})",
          "stitches[0].maps must be an array"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "maps": [{"image": "n.png"}]}]})",

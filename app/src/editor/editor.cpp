@@ -800,6 +800,8 @@ void Editor::draw_viewport() {
         o.box = p.stitches[i].box;
         o.detail = detail_texture(p.stitches[i]);
         o.selected = static_cast<int>(i) == selected_;
+        if (p.stitches[i].options.projection == Projection::Wrap)
+            o.outline = document_.stitcher().wrap_outline(o.box);
         boxes.push_back(o);
     }
     engine::OrbitCamera cam = camera_;

@@ -217,6 +217,12 @@ class Stitcher {
     // only. Lets a caller decode just the textures it needs.
     std::vector<ImageRect> plan(const StitchLayer& layer);
 
+    // Wrap projection: where the detail of a box lands, as scene-space line segments (two points
+    // each): the border of the detail rectangle laid along the surface from the anchor, over the
+    // faces a wrap stitch of `box` stamps. Empty when there is nothing to wrap round (or the box
+    // is invalid). Computes the wrap map (cached for the last box, which stamp() shares).
+    std::vector<glm::vec3> wrap_outline(const Box& box);
+
     // How the triangles sampling `image` cover each of its texels. Built on first use and
     // cached. Row-major, image-sized.
     const std::vector<Coverage>& coverage(int image);

@@ -169,12 +169,24 @@ void options_section(StitchOptions& o, const Names& names, Edits& edits) {
         o.blend = static_cast<BlendMode>(blend);
         edits.widget(true);
     }
+    int projection = static_cast<int>(o.projection);
+    const char* projections[] = {"Box", "Wrap"};
+    if (ImGui::Combo("Projection", &projection, projections, kProjectionCount)) {
+        o.projection = static_cast<Projection>(projection);
+        edits.widget(true);
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "Box: straight along the box's -Z. Wrap: follows the surface like a sticker from "
+            "where the box's centre aims (facing and occlusion do not apply)");
+    if (o.projection == Projection::Wrap) ImGui::BeginDisabled();
     edits.widget(ImGui::Checkbox("Facing only", &o.facing));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Stamp only faces turned towards the front face");
     ImGui::SameLine();
     edits.widget(ImGui::Checkbox("Occlusion", &o.occlusion));
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Stamp only the first surface along the projection");
+    if (o.projection == Projection::Wrap) ImGui::EndDisabled();
     edits.widget(ImGui::SliderFloat("Fade from", &o.angle_fade_start, 0.0f, 180.0f, "%.0f deg"));
     edits.widget(ImGui::SliderFloat("Fade to", &o.angle_fade_end, 0.0f, 180.0f, "%.0f deg"));
     if (ImGui::IsItemHovered())

@@ -31,6 +31,9 @@ struct BoxOverlay {
     Box box;
     int detail = -1;  // from add_detail, or -1
     bool selected = false;
+    // A wrap stitch: where its detail lands on the surface (Stitcher::wrap_outline), scene-space
+    // segments of two points each, drawn over the model in the box's edge colour.
+    std::vector<glm::vec3> outline;
 };
 
 class Renderer {
