@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <ostream>
 #include <sstream>
 
 #include "support/render_judge.h"
@@ -256,6 +257,11 @@ constexpr ModelCase kModels[] = {
     {"Avocado", "Avocado/glTF/Avocado.gltf"},
     {"WaterBottle", "WaterBottle/glTF/WaterBottle.gltf"},
 };
+
+// Names the model in CTest's listing instead of the struct's bytes.
+void PrintTo(const ModelCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 class quality : public ::testing::TestWithParam<ModelCase> {};
 
