@@ -15,6 +15,7 @@ target_link_libraries(texstitch_editor_core PUBLIC texstitch_bake texstitch::sti
 add_library(texstitch_editor_ui
   src/editor/editor.cpp
   src/editor/file_browser.cpp
+  src/editor/input_queue.cpp
   src/editor/panels/common.cpp
   src/editor/panels/layout.cpp
   src/editor/panels/menu_bar.cpp

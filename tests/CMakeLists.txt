@@ -66,6 +66,14 @@ add_dependencies(test_screenshot texstitch)
 gtest_discover_tests(test_screenshot PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60
                      ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")
 
+# The editor in a real window under Xvfb with 400 ms frames, driven by xdotool: key taps shorter
+# than a frame all arrive (the host's input queue). Skipped without Xvfb or xdotool.
+add_test(NAME window.key_taps_shorter_than_a_frame_all_arrive
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/test_window_input.sh $<TARGET_FILE:texstitch>
+                 ${CMAKE_SOURCE_DIR}/resources/samples/cesium-man)
+set_tests_properties(window.key_taps_shorter_than_a_frame_all_arrive PROPERTIES
+                     LABELS "gl" SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # Engine tests draw into an OSMesa context; they link Mesa's libOSMesa as their GL provider.
 find_library(OSMESA_LIBRARY OSMesa)
 if(OSMESA_LIBRARY)

@@ -1,14 +1,22 @@
-// The editor in a GLFW window. Dear ImGui's GLFW backend turns the window's events into ImGuiIO;
-// the Editor reads nothing else, which is what lets the offscreen tests drive it the same way.
+// The editor in a GLFW window. The window's input events go, in order, into an InputQueue
+// (editor/input_queue.h), which feeds ImGuiIO one transition per key and button a frame, so a
+// press shorter than a frame still reaches the editor; Dear ImGui's GLFW backend does the rest
+// (display size, time, cursors, focus). The Editor reads nothing but ImGuiIO, which is what
+// lets the offscreen tests drive it the same way.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "editor/editor.h"
+#include "editor/input_queue.h"
 #include "editor/keys.h"
 #include "host.h"
 
@@ -32,10 +40,47 @@ void on_glfw_error(int code, const char* text) {
     std::fprintf(stderr, "texstitch: GLFW error %d: %s\n", code, text);
 }
 
+// What the window's callbacks reach.
+struct WindowState {
+    editor::Editor* editor = nullptr;
+    editor::InputQueue input;
+};
+
+WindowState& state_of(GLFWwindow* window) {
+    return *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
+}
+
 void on_drop(GLFWwindow* window, int count, const char** paths) {
-    auto* editor = static_cast<editor::Editor*>(glfwGetWindowUserPointer(window));
     std::vector<std::string> files(paths, paths + count);
-    editor->drop_files(files);
+    state_of(window).editor->drop_files(files);
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+    if (action == GLFW_PRESS || action == GLFW_RELEASE)
+        state_of(window).input.key(key, action == GLFW_PRESS);
+}
+void on_char(GLFWwindow* window, unsigned int c) {
+    state_of(window).input.character(c);
+}
+void on_button(GLFWwindow* window, int button, int action, int) {
+    state_of(window).input.button(button, action == GLFW_PRESS, glfwGetTime());
+}
+void on_cursor(GLFWwindow* window, double x, double y) {
+    state_of(window).input.cursor(static_cast<float>(x), static_cast<float>(y));
+}
+void on_scroll(GLFWwindow* window, double dx, double dy) {
+    state_of(window).input.wheel(static_cast<float>(dx), static_cast<float>(dy));
+}
+void on_enter(GLFWwindow* window, int entered) {
+    ImGui_ImplGlfw_CursorEnterCallback(window, entered);
+    if (!entered) state_of(window).input.cursor_left();
+}
+
+// TEXSTITCH_SLOW_FRAME_MS=N makes every frame last at least N ms longer: for testing that input
+// survives slow frames (tests/e2e/test_window_input.sh).
+int slow_frame_ms() {
+    const char* v = std::getenv("TEXSTITCH_SLOW_FRAME_MS");
+    return v ? std::max(0, std::atoi(v)) : 0;
 }
 
 }  // namespace
@@ -70,15 +115,28 @@ int run_editor_window(const std::string& input) {
             std::fprintf(stderr, "texstitch: %s\n", err.c_str());
             code = 1;
         } else {
-            ImGui_ImplGlfw_InitForOpenGL(window, true);
-            glfwSetWindowUserPointer(window, &editor);
+            // The backend's own callbacks would write key state straight into ImGuiIO, where a
+            // short press is lost: ours queue it. Focus and monitors stay the backend's.
+            ImGui_ImplGlfw_InitForOpenGL(window, false);
+            WindowState state;
+            state.editor = &editor;
+            glfwSetWindowUserPointer(window, &state);
+            glfwSetWindowFocusCallback(window, ImGui_ImplGlfw_WindowFocusCallback);
+            glfwSetMonitorCallback(ImGui_ImplGlfw_MonitorCallback);
+            glfwSetCursorEnterCallback(window, on_enter);
+            glfwSetKeyCallback(window, on_key);
+            glfwSetCharCallback(window, on_char);
+            glfwSetMouseButtonCallback(window, on_button);
+            glfwSetCursorPosCallback(window, on_cursor);
+            glfwSetScrollCallback(window, on_scroll);
             glfwSetDropCallback(window, on_drop);
+            const int slow_ms = slow_frame_ms();
             if (!input.empty()) editor.open(input);
             std::string title;
             while (!editor.quit_confirmed()) {
                 const ImGuiIO& io = ImGui::GetIO();
                 const bool busy = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2] ||
-                                  editor.following_camera();
+                                  editor.following_camera() || state.input.pending();
                 if (busy)
                     glfwPollEvents();
                 else
@@ -88,8 +146,10 @@ int run_editor_window(const std::string& input) {
                     editor.request_quit();
                 }
                 ImGui_ImplGlfw_NewFrame();
+                state.input.feed(ImGui::GetIO());
                 editor.frame();
                 glfwSwapBuffers(window);
+                if (slow_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(slow_ms));
                 const std::string t = editor.window_title();
                 if (t != title) {
                     title = t;
@@ -97,6 +157,7 @@ int run_editor_window(const std::string& input) {
                 }
             }
             ImGui_ImplGlfw_Shutdown();
+            glfwSetWindowUserPointer(window, nullptr);
         }
     }
     glfwDestroyWindow(window);

@@ -15,6 +15,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "editor/editor.h"
+#include "editor/input_queue.h"
 #include "editor/keys.h"
 #include "support/osmesa_context.h"
 #include "support/scaled_sample.h"
@@ -260,18 +261,46 @@ TEST_F(EditorWindow, rotate_and_scale_handles_follow_the_keys_and_the_cursor) {
     const Box turned = box(0);
     g = editor::gizmo_geometry(editor::GizmoMode::Scale, turned, gv);
     ASSERT_TRUE(g.has_value());
-    // The centre handle scales uniformly: twice as far from the centre doubles the size.
-    const glm::vec2 start = px(window(g->centre + glm::vec2(7.0f, 0.0f)));
-    const glm::vec2 end = px(window(g->centre + glm::vec2(14.0f, 0.0f)));
-    const glm::vec2 centre = window(g->centre);
-    ASSERT_EQ(editor::gizmo_hit(editor::GizmoMode::Scale, turned, gv, start - (centre - g->centre)),
-              editor::GizmoHandle::Centre);
-    drag(start, end, ImGuiMouseButton_Left);
-    const float factor = glm::length(end - centre) / glm::length(start - centre);
-    EXPECT_NEAR(box(0).size.x / turned.size.x, factor, 0.01f);
-    EXPECT_NEAR(box(0).size.y / turned.size.y, factor, 0.01f);
+    // The centre handle scales uniformly: a handle's length (90 px) to the right doubles.
+    const glm::vec2 start = px(window(g->centre + glm::vec2(4.0f, 0.0f)));
+    drag(start, start + glm::vec2(90.0f, 0.0f), ImGuiMouseButton_Left);
+    EXPECT_NEAR(box(0).size.x / turned.size.x, 2.0f, 0.01f);
+    EXPECT_NEAR(box(0).size.y / turned.size.y, 2.0f, 0.01f);
+    EXPECT_NEAR(box(0).size.z / turned.size.z, 2.0f, 0.01f);
     key('W');
     EXPECT_EQ(editor_->gizmo_mode(), editor::GizmoMode::Translate);
+}
+
+// Uniform scale by the centre dot: pressed exactly on the dot it works (it did nothing), and the
+// size follows the drag's length, not the ratio of distances from the centre (6 px off the dot,
+// 30 px took 0.666 to 3.943): 2^(30 / 90) for 30 px right or up, wherever on the dot it began.
+TEST_F(EditorWindow, uniform_scale_works_on_the_dot_and_follows_the_drag_length) {
+    open_sample();
+    editor_->select(0);
+    frame();
+    key('R');
+    ASSERT_EQ(editor_->gizmo_mode(), editor::GizmoMode::Scale);
+    const float grow30 = std::pow(2.0f, 30.0f / 90.0f);  // 1.26
+    struct Case {
+        glm::vec2 offset, by;
+        float factor;
+    };
+    const Case cases[] = {{{0.0f, 0.0f}, {30.0f, 0.0f}, grow30},
+                          {{6.0f, 0.0f}, {30.0f, 0.0f}, grow30},
+                          {{0.0f, -6.0f}, {0.0f, -30.0f}, grow30},
+                          {{-5.0f, 3.0f}, {-90.0f, 0.0f}, 0.5f}};
+    for (const Case& c : cases) {
+        const Box before = box(0);
+        const auto g =
+            editor::gizmo_geometry(editor::GizmoMode::Scale, before, editor_->gizmo_view());
+        ASSERT_TRUE(g.has_value());
+        const glm::vec2 at = px(window(g->centre) + glm::vec2(0.5f)) + c.offset;
+        drag(at, at + c.by, ImGuiMouseButton_Left, 4);
+        for (int a = 0; a < 3; ++a)
+            EXPECT_NEAR(box(0).size[a] / before.size[a], c.factor, 0.01f)
+                << "from " << c.offset.x << "," << c.offset.y << " by " << c.by.x << "," << c.by.y;
+        EXPECT_EQ(box(0).center, before.center);
+    }
 }
 
 TEST_F(EditorWindow, surface_drag_puts_the_box_centre_on_the_surface_facing_out) {
@@ -307,6 +336,58 @@ TEST_F(EditorWindow, surface_drag_puts_the_box_centre_on_the_surface_facing_out)
          ImGuiMouseButton_Left);
     ImGui::GetIO().KeyShift = false;
     EXPECT_EQ(box(0).center, after.center);
+}
+
+// Keep upright (on by default): Shift + drag on the model keeps the detail's up along the view's
+// up projected onto the surface, turned by the roll the artist gave it; a loop that comes back
+// to its first point gives back the box it had there (the roll drifted from 5.3 to -6.9 degrees).
+TEST_F(EditorWindow, surface_drag_keeps_the_detail_upright_with_its_roll_and_a_loop_returns) {
+    open_sample();
+    ASSERT_TRUE(editor_->view_options().keep_upright);
+    editor_->select(0);
+    frame();
+    // The rose rolled 20 degrees counter-clockwise.
+    io::Project p = editor_->document().project();
+    const float roll = glm::radians(20.0f);
+    p.stitches[0].box.rotation = glm::angleAxis(roll, glm::vec3(0, 0, 1));
+    editor_->document().edit(std::move(p), true);
+    frame();
+    // The view's up, from the camera's forward alone.
+    const glm::vec3 fwd = editor_->camera().forward();
+    const glm::vec3 right = glm::normalize(glm::cross(fwd, glm::vec3(0, 1, 0)));
+    const glm::vec3 view_up = glm::cross(right, fwd);
+    // The box's roll from the view's up projected on its front face, counter-clockwise.
+    auto roll_of = [&](const Box& b) {
+        const glm::mat3 r = glm::mat3_cast(b.rotation);
+        const glm::vec3 u = glm::normalize(view_up - glm::dot(view_up, r[2]) * r[2]);
+        return std::atan2(glm::dot(glm::cross(u, r[1]), r[2]), glm::dot(u, r[1]));
+    };
+    const engine::Viewport v = editor_->viewport();
+    const glm::vec2 c(static_cast<float>(v.x) + 0.5f * static_cast<float>(v.width),
+                      static_cast<float>(v.y) + 0.5f * static_cast<float>(v.height));
+    // A loop over the chest, the belly and both flanks, back to where it began (carrying the
+    // up along the surface, this loop came back 17 degrees rolled).
+    const glm::vec2 loop[] = {c + glm::vec2(-30.0f, -40.0f), c + glm::vec2(30.0f, -40.0f),
+                              c + glm::vec2(30.0f, 60.0f), c + glm::vec2(-30.0f, 60.0f),
+                              c + glm::vec2(-30.0f, -40.0f)};
+    for (const glm::vec2& q : loop) ASSERT_TRUE(hit_at(px(q)).has_value());
+    ImGui::GetIO().KeyShift = true;
+    move(loop[0]);
+    press(ImGuiMouseButton_Left);
+    const Box first = box(0);
+    float worst = 0.0f;
+    for (std::size_t k = 1; k < std::size(loop); ++k) {
+        for (int i = 1; i <= 12; ++i) {
+            move(loop[k - 1] + (loop[k] - loop[k - 1]) * (static_cast<float>(i) / 12.0f));
+            worst = std::max(worst, std::abs(roll_of(box(0)) - roll));
+        }
+    }
+    release(ImGuiMouseButton_Left);
+    ImGui::GetIO().KeyShift = false;
+    EXPECT_LT(glm::degrees(worst), 0.5f) << "the roll left where the artist put it";
+    EXPECT_NEAR(glm::length(box(0).center - first.center), 0.0f, 1e-6f);
+    EXPECT_LT(glm::degrees(glm::angle(box(0).rotation * glm::inverse(first.rotation))), 0.05f)
+        << "the loop came back rolled";
 }
 
 // With the back mark selected, a click on the chest rose selects the rose and moves nothing (it
@@ -592,6 +673,95 @@ TEST_F(EditorWindow, reopening_after_a_crash_offers_the_autosaved_work) {
     EXPECT_FALSE(std::filesystem::exists(recovery));
 }
 
+// Clicks the item labelled `label` (a button, a field) of window `popup`, found where the cursor
+// hovers its ImGui id, searching down the window `x` pixels from its left (24: where items
+// start), from its bottom up when `from_bottom`.
+void click_popup_button(const std::function<void(glm::vec2)>& move,
+                        const std::function<void()>& click, const char* popup, const char* label,
+                        bool from_bottom = false, float x_offset = 24.0f) {
+    ImGuiWindow* w = ImGui::FindWindowByName(popup);
+    ASSERT_TRUE(w && w->Active) << "no " << popup;
+    const ImGuiID id = ImHashStr(label, 0, w->ID);
+    bool found = false;
+    const float x = std::floor(w->Pos.x + x_offset);
+    for (float dy = 4.0f; dy < w->Size.y && !found; dy += 3.0f) {
+        const float y = from_bottom ? w->Pos.y + w->Size.y - dy : w->Pos.y + dy;
+        move(glm::floor(glm::vec2(x, y)));
+        found = GImGui->HoveredId == id;
+    }
+    ASSERT_TRUE(found) << "no button " << label << " in " << popup;
+    click();
+}
+
+// "Don't save", then another file opens: the autosave of the work thrown away is deleted, and
+// opening the first file again offers nothing back (it offered the discarded work).
+TEST_F(EditorWindow, work_discarded_by_dont_save_is_not_offered_back) {
+    test::TempDir state;
+    editor_->document().set_recovery_dir(state.path());
+    open_sample();
+    key(editor::kKeyDelete);
+    ASSERT_TRUE(editor_->document().modified());
+    ImGui::GetIO().DeltaTime = editor::Editor::kAutosaveSeconds + 1.0f;
+    frame();
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    const std::string recovery = editor_->document().recovery_file();
+    ASSERT_TRUE(fs::exists(recovery));
+    editor_->drop_files({kSample + "/model/CesiumMan.gltf"});
+    frame();
+    frame();
+    click_popup_button([this](glm::vec2 p) { move(p); },
+                       [this] {
+                           press(ImGuiMouseButton_Left);
+                           release(ImGuiMouseButton_Left);
+                       },
+                       "Unsaved changes", "Don't save", false,
+                       8.0f + 120.0f + 8.0f + 60.0f);  // the second of three 120 px buttons
+    frame();
+    EXPECT_EQ(editor_->document().title(), "CesiumMan.gltf (unsaved project)");
+    EXPECT_FALSE(fs::exists(recovery));
+    ASSERT_EQ(editor_->open(kSample + "/tattoo.json"), "");
+    frame();
+    EXPECT_FALSE(editor_->recovery_offered());
+}
+
+// A missing detail image is relinked from the Stitch panel: its button beside the red path opens
+// the file dialog, and the image chosen there becomes the stitch's detail, box and options kept.
+TEST_F(EditorWindow, a_missing_detail_image_is_relinked_from_the_stitch_panel) {
+    test::TempDir tmp;
+    const std::string dir = tmp.path() + "/s";
+    fs::copy(kSample, dir, fs::copy_options::recursive);
+    fs::rename(dir + "/details/orientation_F.png", dir + "/orientation_F_moved.png");
+    ASSERT_EQ(editor_->open(dir + "/tattoo.json"), "");
+    frame();
+    ASSERT_EQ(editor_->selected(), 1);  // the back mark, whose image is gone
+    ASSERT_EQ(editor_->document().stitch_errors().count(1), 1u);
+    const io::ProjectStitch before = editor_->document().project().stitches[1];
+    auto mover = [this](glm::vec2 p) { move(p); };
+    auto clicker = [this] {
+        press(ImGuiMouseButton_Left);
+        release(ImGuiMouseButton_Left);
+    };
+    click_popup_button(mover, clicker, "Stitch", "Browse for the image...");
+    frame();
+    // The file dialog: type the moved image's name and press Enter.
+    click_popup_button(mover, clicker, "###filebrowser", "File name", true);
+    for (char ch : std::string("orientation_F_moved.png")) {
+        ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(ch));
+        frame();
+    }
+    key(editor::kKeyEnter);
+    frame();
+    const io::ProjectStitch& after = editor_->document().project().stitches[1];
+    EXPECT_EQ(after.detail, "orientation_F_moved.png");
+    EXPECT_EQ(editor_->document().stitch_errors().count(1), 0u);
+    EXPECT_EQ(after.box, before.box);
+    EXPECT_EQ(after.name, before.name);
+    ASSERT_NE(editor_->document().report_of(1), nullptr);
+    EXPECT_GT(editor_->document().report_of(1)->texels_written, 0u);
+    key('Z', true);  // one undo step
+    EXPECT_EQ(editor_->document().project().stitches[1].detail, before.detail);
+}
+
 // Large textures: a drag shows the reduced-resolution draft, and the frame the button comes up
 // shows the exact stitch (the issue allows a draft while dragging if the release is exact).
 TEST_F(EditorWindow, a_drag_on_a_large_texture_shows_a_draft_and_the_release_is_exact) {
@@ -793,6 +963,98 @@ TEST_F(EditorWindow, export_writes_what_bake_writes_and_save_round_trips) {
     std::vector<std::uint8_t> after;
     ASSERT_EQ(io::read_file(kSample + "/model/CesiumMan_img0.jpg", &after), "");
     EXPECT_TRUE(source == after);
+}
+
+// The window host's input queue (host_glfw.cpp puts GLFW's events there) in front of the real
+// editor: everything an artist did between two frames arrives, however slow the frames. ImGui's
+// own clock is set to 450 ms frames, as on the helmet under Xvfb.
+class EditorInputQueue : public EditorWindow {
+  protected:
+    static constexpr int kCtrl = 341;  // GLFW_KEY_LEFT_CONTROL
+    // Frames until the queue is empty, and one more.
+    void run_queue() {
+        for (int i = 0; i < 50 && queue_.pending(); ++i) {
+            queue_.feed(ImGui::GetIO());
+            frame();
+        }
+        queue_.feed(ImGui::GetIO());
+        frame();
+        EXPECT_FALSE(queue_.pending());
+    }
+    // A chord pressed and released between two frames: all its events in the queue at once.
+    void chord(int k, bool ctrl) {
+        if (ctrl) queue_.key(kCtrl, true);
+        queue_.key(k, true);
+        if (k >= 'A' && k <= 'Z' && !ctrl) queue_.character(static_cast<unsigned>(k - 'A' + 'a'));
+        queue_.key(k, false);
+        if (ctrl) queue_.key(kCtrl, false);
+    }
+    editor::InputQueue queue_;
+};
+
+TEST_F(EditorInputQueue, a_shortcut_and_typing_shorter_than_a_frame_all_arrive_in_order) {
+    open_sample();
+    ImGui::GetIO().DeltaTime = 0.45f;
+    const std::size_t n = editor_->document().project().stitches.size();
+    // Ctrl+D pressed and released inside one frame duplicates the selected stitch.
+    chord('D', true);
+    run_queue();
+    ASSERT_EQ(editor_->document().project().stitches.size(), n + 1);
+    const int selected = editor_->selected();
+    ASSERT_GE(selected, 0);
+
+    // Click into the Stitch panel's Name field, then Ctrl+A and "xy", each key a fast tap: the
+    // name becomes "xy" (with Ctrl+A lost it would end in "copyxy").
+    ImGuiWindow* panel = ImGui::FindWindowByName("Stitch");
+    ASSERT_NE(panel, nullptr);
+    const ImGuiID name_id = ImHashStr("Name", 0, panel->ID);
+    glm::vec2 at(-1.0f);
+    for (float y = panel->Pos.y + 20.0f; y < panel->Pos.y + 120.0f && at.x < 0.0f; y += 4.0f) {
+        move(glm::vec2(panel->Pos.x + 0.5f * panel->Size.x, y));
+        if (GImGui->HoveredId == name_id) at = px(glm::vec2(panel->Pos.x + 0.5f * panel->Size.x, y));
+    }
+    ASSERT_GE(at.x, 0.0f) << "no Name field";
+    queue_.cursor(at.x, at.y);
+    queue_.button(0, true, 10.0);
+    queue_.button(0, false, 10.05);
+    chord('A', true);
+    chord('X', false);
+    chord('Y', false);
+    run_queue();
+    EXPECT_EQ(editor_->document().project().stitches[static_cast<std::size_t>(selected)].name,
+              "xy");
+}
+
+TEST_F(EditorInputQueue, a_double_click_is_told_by_the_events_times_not_the_frames) {
+    open_sample();
+    ImGui::GetIO().DeltaTime = 0.45f;
+    const engine::Viewport v = editor_->viewport();
+    const glm::vec2 empty(static_cast<float>(v.x) + 15.0f,
+                          static_cast<float>(v.y + v.height) - 15.0f);
+    auto seen_double_click = [&] {
+        bool seen = false;
+        for (int i = 0; i < 50 && queue_.pending(); ++i) {
+            queue_.feed(ImGui::GetIO());
+            frame();
+            seen |= ImGui::IsMouseDoubleClicked(0);
+        }
+        return seen;
+    };
+    // Two clicks 0.15 s apart, all between two 450 ms frames: a double-click.
+    queue_.cursor(empty.x, empty.y);
+    queue_.button(0, true, 20.0);
+    queue_.button(0, false, 20.05);
+    queue_.button(0, true, 20.15);
+    queue_.button(0, false, 20.2);
+    EXPECT_TRUE(seen_double_click());
+    // Two clicks a second apart are two clicks, however fast the frames.
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    queue_.button(0, true, 30.0);
+    queue_.button(0, false, 30.05);
+    EXPECT_FALSE(seen_double_click());
+    queue_.button(0, true, 31.0);
+    queue_.button(0, false, 31.05);
+    EXPECT_FALSE(seen_double_click());
 }
 
 }  // namespace

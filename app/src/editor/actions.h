@@ -20,6 +20,7 @@ enum class Command {
     AddStitch,   // the file dialog, for the image of a new stitch
     AddMap,      // the file dialog, for a further map of the selected stitch
     ChooseMask,  // the file dialog, for the selected stitch's mask
+    ReplaceDetail,  // the file dialog, for another image as the selected stitch's own detail
     DuplicateStitch,
     DeleteStitch,
     MoveStitchUp,  // up the stack: drawn over more

@@ -233,6 +233,18 @@ std::string Document::set_mask(int index, const std::string& image_path) {
     return {};
 }
 
+std::string Document::replace_detail(int index, const std::string& image_path) {
+    std::string absolute;
+    const LoadedDetail* d = nullptr;
+    const std::string err = image_for_stitch(index, image_path, &absolute, &d);
+    if (!err.empty()) return err;
+    io::Project next = project();
+    next.stitches[static_cast<std::size_t>(index)].detail =
+        io::relative_path(next.directory, absolute);
+    edit(std::move(next), true);
+    return {};
+}
+
 app::CollectedLayers Document::collect_layers() {
     app::CollectedLayers c = app::collect_layers(project(), scene(), details_);
     // Pyramids of old strengths, masks or images pile up as the artist edits; drop them now and

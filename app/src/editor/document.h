@@ -68,6 +68,9 @@ class Document {
     // image's error (nothing changes then).
     std::string add_map(int index, const std::string& image_path, MapKind* kind);
     std::string set_mask(int index, const std::string& image_path);
+    // Points stitch `index`'s own detail at another image (relinks a missing one), keeping its
+    // box, maps and options; a new undo step. Returns "" or the image's error (nothing changes).
+    std::string replace_detail(int index, const std::string& image_path);
 
     // Re-stitches what changed since the last call (nothing when nothing did). `dirty`
     // receives the texel rects of the images that changed, for upload. Returns true if it ran.

@@ -621,10 +621,12 @@ void Editor::run(Command command) {
             break;
         case Command::AddMap:
         case Command::ChooseMask:
+        case Command::ReplaceDetail:
             if (!loaded || selected_ < 0) break;
             ui_->map_stitch = selected_;
-            browse(command == Command::AddMap ? FileBrowser::Purpose::AddMap
-                                              : FileBrowser::Purpose::ChooseMask);
+            browse(command == Command::AddMap       ? FileBrowser::Purpose::AddMap
+                   : command == Command::ChooseMask ? FileBrowser::Purpose::ChooseMask
+                                                    : FileBrowser::Purpose::ReplaceDetail);
             break;
         case Command::DuplicateStitch:
             duplicate_selected();
@@ -753,6 +755,7 @@ void Editor::panels() {
     in.following = following_;
     in.keep_aspect = !selected || keeps_aspect(ui_->stitch, selected->name);
     in.active = active_gesture_;
+    in.keep_upright = view_.keep_upright;
     ViewportEdit edit;
     const bool moved =
         viewport_window(l.viewport, in, ui_->viewport, camera_, box ? &*box : nullptr, &edit);
@@ -835,6 +838,14 @@ void Editor::modals() {
             case FileBrowser::Purpose::ExportFolder:
                 do_export(path, false);
                 break;
+            case FileBrowser::Purpose::ReplaceDetail: {
+                const std::string e = document_.replace_detail(ui_->map_stitch, path);
+                if (!e.empty())
+                    error(e);
+                else
+                    info("Detail image replaced by " + path);
+                break;
+            }
             case FileBrowser::Purpose::AddMap:
             case FileBrowser::Purpose::ChooseMask: {
                 const bool mask = ui_->browser.purpose() == FileBrowser::Purpose::ChooseMask;
@@ -855,6 +866,8 @@ void Editor::modals() {
             do_save(document_.project_path());
             break;
         case UnsavedAnswer::DontSave:
+            // The artist threw the changes away: their autosave must not be offered back later.
+            document_.discard_recovery();
             if (ui_->pending == Ui::Pending::Quit) quit_confirmed_ = true;
             if (ui_->pending == Ui::Pending::Open) {
                 ui_->pending = Ui::Pending::None;

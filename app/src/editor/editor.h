@@ -60,6 +60,7 @@ class Editor {
     Document& document() { return document_; }
     engine::OrbitCamera& camera() { return camera_; }
     engine::ViewSettings& view_settings() { return view_.render; }
+    ViewOptions& view_options() { return view_; }
     // Crash recovery (Document::autosave): every kAutosaveSeconds of frames with unsaved
     // changes the project goes to a recovery file; opening a file that has one offers it back
     // in a modal, which these answer too.

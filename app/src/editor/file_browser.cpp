@@ -28,6 +28,8 @@ const char* title_of(FileBrowser::Purpose p) {
             return "Add a map to the stitch###filebrowser";
         case FileBrowser::Purpose::ChooseMask:
             return "Choose the stitch's mask###filebrowser";
+        case FileBrowser::Purpose::ReplaceDetail:
+            return "Replace the stitch's detail image###filebrowser";
     }
     return "###filebrowser";
 }
@@ -46,6 +48,7 @@ std::vector<std::string> FileBrowser::extensions(Purpose purpose) {
         case Purpose::AddImage:
         case Purpose::AddMap:
         case Purpose::ChooseMask:
+        case Purpose::ReplaceDetail:
             return {".png", ".jpg", ".jpeg", ".tga", ".tif", ".tiff", ".exr", ".bmp"};
         case Purpose::SaveProject:
             return {".json"};

@@ -10,7 +10,15 @@ namespace texstitch::editor {
 
 class FileBrowser {
   public:
-    enum class Purpose { OpenFile, AddImage, SaveProject, ExportFolder, AddMap, ChooseMask };
+    enum class Purpose {
+        OpenFile,
+        AddImage,
+        SaveProject,
+        ExportFolder,
+        AddMap,
+        ChooseMask,
+        ReplaceDetail
+    };
 
     void open(Purpose purpose, const std::string& folder, const std::string& file_name = "");
     bool is_open() const { return open_; }

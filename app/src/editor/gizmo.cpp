@@ -178,11 +178,11 @@ Box GizmoDrag::update(glm::vec2 mouse) const {
     } else {
         float factor = 1.0f;
         if (handle_ == GizmoHandle::Centre) {
-            if (centre_px) {
-                const float d0 = glm::length(mouse0_ - *centre_px);
-                const float d1 = glm::length(mouse - *centre_px);
-                if (d0 > 2.0f) factor = d1 / d0;
-            }
+            // By how far the cursor went, not by its distance from the centre (a ratio of
+            // distances is dead on the dot and wild beside it): right or up grows, left or down
+            // shrinks, a handle's length doubles or halves.
+            const glm::vec2 d = mouse - mouse0_;
+            factor = std::exp2((d.x - d.y) / kGizmoPixels);
         } else {
             const auto t = axis_param(mouse);
             if (t0_ok_ && t && std::abs(t0_) > 1e-6f) factor = *t / t0_;

@@ -59,7 +59,9 @@ std::optional<GizmoGeometry> gizmo_geometry(GizmoMode mode, const Box& box, cons
 // The handle under the cursor (viewport pixels), or None.
 GizmoHandle gizmo_hit(GizmoMode mode, const Box& box, const GizmoView& view, glm::vec2 mouse);
 
-// One drag of a handle: the box follows the cursor from where the drag began.
+// One drag of a handle: the box follows the cursor from where the drag began. The uniform scale
+// (the centre dot in scale mode) multiplies the size by 2^((dx - dy) / kGizmoPixels) for a drag
+// of (dx, dy) pixels (y down): right or up grows, a handle's length doubles it.
 class GizmoDrag {
   public:
     GizmoDrag(GizmoMode mode, GizmoHandle handle, const Box& box, const GizmoView& view,

@@ -75,6 +75,34 @@ Box place_on_surface(const Box& box, const SurfaceHit& hit) {
     return out;
 }
 
+glm::vec3 upright_up(const glm::vec3& normal, const glm::vec3& reference_up) {
+    const glm::vec3 z = glm::normalize(normal);
+    for (const glm::vec3& r : {reference_up, glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 0.0f, -1.0f)}) {
+        const glm::vec3 up = r - glm::dot(r, z) * z;
+        // Within about 8 degrees of the normal the projection turns too fast to be any use.
+        if (glm::dot(up, up) > 0.02f * glm::dot(r, r)) return glm::normalize(up);
+    }
+    return glm::normalize(glm::vec3(1.0f, 0.0f, 0.0f) - z.x * z);
+}
+
+float roll_from_upright(const Box& box, const glm::vec3& reference_up) {
+    const glm::mat3 r = glm::mat3_cast(glm::normalize(box.rotation));
+    const glm::vec3 u = upright_up(r[2], reference_up);
+    return std::atan2(glm::dot(r[2], glm::cross(u, r[1])), glm::dot(u, r[1]));
+}
+
+Box place_upright(const Box& box, const SurfaceHit& hit, const glm::vec3& reference_up,
+                  float roll) {
+    const glm::vec3 z = glm::normalize(hit.normal);
+    const glm::vec3 u = upright_up(z, reference_up);
+    const glm::vec3 up = glm::normalize(std::cos(roll) * u + std::sin(roll) * glm::cross(z, u));
+    const glm::vec3 x = glm::cross(up, z);
+    Box out = box;
+    out.center = hit.point;
+    out.rotation = glm::normalize(glm::quat_cast(glm::mat3(x, up, z)));
+    return out;
+}
+
 Box follow_camera(const Box& box, const engine::OrbitCamera& camera, float view_fraction) {
     const glm::vec3 z = -camera.forward();
     const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), z));

@@ -39,6 +39,19 @@ std::optional<SurfaceHit> pick_surface(const Scene& scene, const Ray& ray);
 // old one carried onto the new tangent plane (world up when the old one is parallel to the normal).
 Box place_on_surface(const Box& box, const SurfaceHit& hit);
 
+// Keep upright: the detail's up with no roll on a surface of unit normal `normal`: `reference_up`
+// (the view's up) projected onto the tangent plane; world up, then world -Z, where it is
+// (nearly) along the normal. Unit.
+glm::vec3 upright_up(const glm::vec3& normal, const glm::vec3& reference_up);
+// The box's roll (radians) about its +Z from upright_up(its +Z, reference_up), counter-clockwise
+// seen from the front (looking along -Z).
+float roll_from_upright(const Box& box, const glm::vec3& reference_up);
+// Surface drag with keep upright: centre on the hit point, +Z along its normal, +Y upright_up
+// turned by `roll` about +Z; the size kept. A function of the hit and the reference alone, so a
+// drag that comes back to a point gives the box it had there.
+Box place_upright(const Box& box, const SurfaceHit& hit, const glm::vec3& reference_up,
+                  float roll);
+
 // Camera-follow: the box faces the camera (its +Z towards the eye, its +Y the view's up), centred
 // on the camera's target. Its width and height are `view_fraction` of the view's height at the
 // target, keeping the box's aspect ratio and its depth relative to its width.

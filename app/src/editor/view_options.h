@@ -16,6 +16,10 @@ struct ViewOptions {
     // The View > Background entry last chosen (an index into the menu's list, whose first entry
     // is engine::ViewSettings' default colour). Custom edits render.background and leaves it.
     int background = 0;
+    // Surface drag keeps the detail upright: its up along the view's up projected onto the
+    // surface, turned by the roll it had when the drag began (else its up is carried along the
+    // surface from point to point, and a loop comes back rolled).
+    bool keep_upright = true;
 };
 
 }  // namespace texstitch::editor

@@ -117,6 +117,12 @@ bool menu_bar(ViewOptions& view, GizmoMode& mode, const MenuBarState& state, Com
     if (ImGui::Checkbox("Follow camera (C)", &follow))
         *command = follow ? Command::StartFollow : Command::DropCube;
     if (!state.has_selection) ImGui::EndDisabled();
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("Keep upright", &view.keep_upright);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "Shift + drag on the model keeps the detail's up along the view's up, turned by the "
+            "roll it had; off, its up is carried along the surface");
     ImGui::EndMainMenuBar();
     return changed;
 }

@@ -184,6 +184,10 @@ struct ViewportState {
     // them is selected: Tab selects the next.
     std::vector<int> picked;
     std::size_t pick = 0;
+    // Surface drag with keep upright: the view's up and the box's roll from upright as the drag
+    // began.
+    glm::vec3 surface_up{0.0f, 1.0f, 0.0f};
+    float surface_roll = 0.0f;
 };
 
 // What the viewport shows and reads, besides the camera and the box it edits.
@@ -193,6 +197,7 @@ struct ViewportInput {
     GizmoMode mode = GizmoMode::Translate;
     bool following = false;          // camera-follow is on
     bool keep_aspect = true;         // of the selected stitch
+    bool keep_upright = true;        // surface drag keeps the detail upright (ViewOptions)
     Gesture active = Gesture::None;  // the gesture of the last edit, while it goes on
 };
 

@@ -76,10 +76,14 @@ void strength_and_convention(MapKind kind, Channel target, float* strength, bool
 }
 
 // The stitch's own detail, what it holds and where it goes.
-void own_detail(io::ProjectStitch& s, const Document& doc, const Names& names, Edits& edits) {
+void own_detail(io::ProjectStitch& s, const Document& doc, const Names& names, Edits& edits,
+                Command* command) {
     ImGui::TextWrapped("%s", s.detail.c_str());
     const LoadedDetail& d = doc.detail_of(s);
     if (!d.error.empty()) ImGui::TextColored(kErrorText, "%s", d.error.c_str());
+    // Relinks a missing (or replaces a present) image, keeping the stitch's box and options.
+    if (ImGui::SmallButton(d.error.empty() ? "Replace image..." : "Browse for the image..."))
+        *command = Command::ReplaceDetail;
     int kind = static_cast<int>(s.options.source);
     if (ImGui::Combo("Holds", &kind, names.kinds, kMapKindCount)) {
         s.options.source = static_cast<MapKind>(kind);
@@ -131,7 +135,7 @@ bool further_map(io::ProjectMap& map, const Document& doc, const Names& names, E
 
 void maps_section(io::ProjectStitch& s, const Document& doc, const Names& names, Edits& edits,
                   Command* command) {
-    own_detail(s, doc, names, edits);
+    own_detail(s, doc, names, edits, command);
     int remove = -1;
     for (std::size_t m = 0; m < s.maps.size(); ++m) {
         ImGui::PushID(static_cast<int>(m));

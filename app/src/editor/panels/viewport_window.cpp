@@ -62,6 +62,8 @@ void start_drag(const ViewportInput& in, const GizmoView& view, glm::vec2 mouse,
         } else if (box && io.KeyShift) {
             ui.drag = ViewportState::Drag::Surface;
             edit->new_gesture = true;
+            ui.surface_up = glm::vec3(glm::inverse(view.camera.view())[1]);
+            ui.surface_roll = roll_from_upright(*box, ui.surface_up);
         } else {
             select_under(in, view, mouse, ui, edit);
         }
@@ -104,7 +106,9 @@ bool continue_drag(const ViewportInput& in, glm::vec2 mouse, int width, int heig
             if (box && (delta != glm::vec2(0.0f) || active == Gesture::None)) {
                 const GizmoView now = gizmo_view(camera, width, height);
                 if (const auto hit = pick_surface(in.doc->scene(), now, mouse)) {
-                    *box = place_on_surface(*box, *hit);
+                    *box = in.keep_upright
+                               ? place_upright(*box, *hit, ui.surface_up, ui.surface_roll)
+                               : place_on_surface(*box, *hit);
                     edit->gesture = Gesture::SurfaceDrag;
                     changed = true;
                 }
