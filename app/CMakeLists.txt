@@ -1,5 +1,6 @@
 # The bake pipeline shared by the command line and the editor's Export.
-add_library(texstitch_bake src/bake.cpp src/cli.cpp src/cli_args.cpp src/cli_print.cpp src/layers.cpp)
+add_library(texstitch_bake src/bake.cpp src/cli.cpp src/cli_args.cpp src/cli_batch.cpp src/cli_print.cpp
+            src/layers.cpp src/shared_inputs.cpp)
 target_include_directories(texstitch_bake PUBLIC src)
 target_link_libraries(texstitch_bake PUBLIC texstitch::io texstitch::stitch PRIVATE nlohmann_json::nlohmann_json texstitch_warnings)
 

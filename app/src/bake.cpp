@@ -4,6 +4,7 @@
 #include <map>
 
 #include "layers.h"
+#include "shared_inputs.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/gltf_writer.h"
 
@@ -22,10 +23,11 @@ std::string canonical_dir(const std::string& p) {
 }  // namespace
 
 std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result,
-                 ExitCode* code) {
+                 ExitCode* code, SharedInputs* shared) {
     *code = kExitBadInput;
     const std::string model_path = io::resolve_path(project, project.model);
-    std::string err = io::load_model(model_path, &result->model);
+    std::string err = shared ? shared->model(model_path, &result->model)
+                             : io::load_model(model_path, &result->model);
     if (!err.empty()) return err;
     io::Model& model = result->model;
     result->warnings.insert(result->warnings.end(), model.warnings.begin(), model.warnings.end());
@@ -33,7 +35,8 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
     // Every visible stitch as its layers: its own detail and each further map, each decoded
     // once and prepared for the channel it lands in.
     DetailCache cache;
-    CollectedLayers collected = collect_layers(project, model.scene, cache);
+    CollectedLayers collected =
+        shared ? shared->collect(project, model.scene) : collect_layers(project, model.scene, cache);
     if (!collected.errors.empty()) {
         const auto& [index, why] = *collected.errors.begin();
         const io::ProjectStitch& s = project.stitches[static_cast<std::size_t>(index)];
@@ -79,7 +82,8 @@ std::string bake(const io::Project& project, const BakeOptions& options, BakeRes
         for (const auto& [image, rect] : stitcher.plan(layer)) {
             if (loaded[static_cast<std::size_t>(image)]) continue;
             const std::size_t i = static_cast<std::size_t>(image);
-            err = io::read_model_image(model, i, &images[i], &infos[i]);
+            err = shared ? shared->texture(model_path, model, i, &images[i], &infos[i])
+                         : io::read_model_image(model, i, &images[i], &infos[i]);
             if (!err.empty()) return err;
             loaded[i] = true;
         }

@@ -46,8 +46,12 @@ struct BakeResult {
     std::vector<std::string> warnings;  // loader and project warnings
 };
 
-// Returns "" or a one-line error; *code says which kind of failure it was.
+class SharedInputs;  // shared_inputs.h
+
+// Returns "" or a one-line error; *code says which kind of failure it was. With `shared` (a
+// batch), the model, its textures and the details come from there, decoded once for every
+// project of the batch; the result is byte for byte the same.
 std::string bake(const io::Project& project, const BakeOptions& options, BakeResult* result,
-                 ExitCode* code);
+                 ExitCode* code, SharedInputs* shared = nullptr);
 
 }  // namespace texstitch::app

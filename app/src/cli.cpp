@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "bake.h"
+#include "cli_batch.h"
 #include "cli_print.h"
 
 namespace fs = std::filesystem;
@@ -50,6 +51,7 @@ int run_bake_command(const std::vector<std::string>& args) {
         std::fputs(usage_text().c_str(), stdout);
         return kExitOk;
     }
+    if (a.is_batch()) return run_batch(a);
 
     io::Project project;
     BakeResult result;

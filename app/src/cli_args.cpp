@@ -1,6 +1,7 @@
 #include "cli_args.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <sstream>
 
@@ -91,6 +92,47 @@ bool parse_map(const std::string& v, io::ProjectMap* m) {
     return true;
 }
 
+// A positive int below 2^31.
+bool parse_count(const std::string& v, int* out) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || n <= 0 || n > 1000000000L) return false;
+    *out = static_cast<int>(n);
+    return true;
+}
+
+// A byte count with an optional K, M, G or T suffix (powers of 1024): "512M", "8G", "1000000".
+bool parse_bytes(const std::string& v, std::uint64_t* out) {
+    char* end = nullptr;
+    const double n = std::strtod(v.c_str(), &end);
+    if (v.empty() || end == v.c_str() || !std::isfinite(n) || n <= 0) return false;
+    std::string suffix(end);
+    if (!suffix.empty() && (suffix.back() == 'B' || suffix.back() == 'b')) suffix.pop_back();
+    double scale = 1;
+    if (suffix == "K" || suffix == "k") scale = 1024.0;
+    else if (suffix == "M" || suffix == "m") scale = 1024.0 * 1024;
+    else if (suffix == "G" || suffix == "g") scale = 1024.0 * 1024 * 1024;
+    else if (suffix == "T" || suffix == "t") scale = 1024.0 * 1024 * 1024 * 1024;
+    else if (!suffix.empty()) return false;
+    const double bytes = n * scale;
+    if (bytes < 1 || bytes > 1e18) return false;
+    *out = static_cast<std::uint64_t>(bytes);
+    return true;
+}
+
+// Two positive ints joined by `sep`: "3/8", "1-20".
+bool parse_pair(const std::string& v, char sep, int* a, int* b, bool first_may_be_zero) {
+    const std::size_t at = v.find(sep);
+    if (at == std::string::npos) return false;
+    const std::string x = v.substr(0, at), y = v.substr(at + 1);
+    if (first_may_be_zero && x == "0") {
+        *a = 0;
+    } else if (!parse_count(x, a)) {
+        return false;
+    }
+    return parse_count(y, b);
+}
+
 // An option of `bake` that takes no value.
 struct BakeFlag {
     const char* name;
@@ -115,7 +157,13 @@ const BakeFlag kBakeFlags[] = {
     {"--allow-source-dir", [](BakeArgs* a) { a->options.allow_source_dir = true; }},
     {"--no-facing", [](BakeArgs* a) { stitch_options(a).facing = false; }},
     {"--no-occlusion", [](BakeArgs* a) { stitch_options(a).occlusion = false; }},
+    {"--fail-fast", [](BakeArgs* a) { a->batch.fail_fast = true; }},
+    {"--force", [](BakeArgs* a) { a->batch.force = true; }},
 };
+
+// The options that only a batch takes.
+const char* const kBatchOnly[] = {"--jobs",  "-j", "--memory-budget", "--fail-fast",
+                                  "--force", "--slice",         "--range"};
 
 const BakeOption kBakeOptions[] = {
     {"-o", "--out", "-o needs a folder",
@@ -132,6 +180,25 @@ const BakeOption kBakeOptions[] = {
      [](const std::string& v, BakeArgs* a) {
          a->options.threads = std::atoi(v.c_str());
          return a->options.threads > 0;
+     }},
+    {"--list", nullptr, "--list needs a file of project paths",
+     [](const std::string& v, BakeArgs* a) {
+         a->batch.list = v;
+         return !v.empty();
+     }},
+    {"--jobs", "-j", "--jobs needs a positive number",
+     [](const std::string& v, BakeArgs* a) { return parse_count(v, &a->batch.jobs); }},
+    {"--memory-budget", nullptr, "--memory-budget needs a size, e.g. 8G or 512M",
+     [](const std::string& v, BakeArgs* a) { return parse_bytes(v, &a->batch.memory_budget); }},
+    {"--slice", nullptr, "--slice must be I/N with 0 <= I < N, e.g. 3/8",
+     [](const std::string& v, BakeArgs* a) {
+         return parse_pair(v, '/', &a->batch.slice_index, &a->batch.slice_count, true) &&
+                a->batch.slice_index < a->batch.slice_count;
+     }},
+    {"--range", nullptr, "--range must be FIRST-LAST with 1 <= FIRST <= LAST, e.g. 1-20",
+     [](const std::string& v, BakeArgs* a) {
+         return parse_pair(v, '-', &a->batch.range_first, &a->batch.range_last, false) &&
+                a->batch.range_first <= a->batch.range_last;
      }},
     {"--model", nullptr, "--model needs a file",
      [](const std::string& v, BakeArgs* a) {
@@ -253,6 +320,16 @@ const BakeOption* find_option(const std::string& arg) {
 // the single-stitch form (a valid box and options) or a project file.
 std::string check_bake_args(const BakeArgs& a) {
     if (a.out_dir.empty()) return "no output folder: add -o OUT_DIR";
+    if (a.is_batch()) {
+        if (a.single_form) return "give either project files or --model/--detail, not both";
+        if (!a.options.gltf_out.empty())
+            return "--gltf names one model copy; it cannot be used with several projects";
+        if (a.batch.slice_count > 0 && a.batch.range_first > 0)
+            return "give either --slice or --range, not both";
+        return "";
+    }
+    if (!a.batch.first_batch_option.empty())
+        return a.batch.first_batch_option + " is for a batch: give several projects or --list";
     if (!a.single_form) return a.projects.empty() ? "no project file given" : "";
     if (!a.projects.empty()) return "give either a project file or --model/--detail, not both";
     if (a.single.model.empty()) return "--model is missing";
@@ -271,14 +348,15 @@ std::string parse_bake_args(const std::vector<std::string>& args, BakeArgs* out)
             out->help = true;
             return {};
         }
+        for (const char* b : kBatchOnly) {
+            if (a == b && out->batch.first_batch_option.empty()) out->batch.first_batch_option = a;
+        }
         if (const BakeFlag* flag = find_flag(a)) {
             flag->apply(out);
         } else if (const BakeOption* option = find_option(a)) {
             if (i + 1 >= args.size() || !option->apply(args[++i], out)) return option->error;
         } else if (!a.empty() && a[0] == '-') {
             return "unknown option " + a;
-        } else if (!out->projects.empty()) {
-            return "more than one project given (" + out->projects[0] + ", " + a + ")";
         } else if (!a.empty()) {  // an empty argument names no project
             out->projects.push_back(a);
         }

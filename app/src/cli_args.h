@@ -3,6 +3,7 @@
 // it returns is a usage error (exit code kExitUsage). Loading and baking come after (cli.cpp).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,24 @@ struct SingleStitchArgs {
     bool has_size = false;
 };
 
+// The batch options of `texstitch bake A.json B.json ... -o OUT_ROOT` (docs/command-line.md).
+struct BatchArgs {
+    std::string list;                 // --list FILE: one project path a line
+    int jobs = 0;                     // --jobs N: projects baked at once (0: the machine's cores)
+    std::uint64_t memory_budget = 0;  // --memory-budget SIZE in bytes (0: half the machine's RAM)
+    bool fail_fast = false;           // --fail-fast: start no project after one failed
+    bool force = false;               // --force: bake projects whose outputs are up to date too
+    int slice_index = -1;             // --slice I/N: the I-th of N contiguous slices (0-based)
+    int slice_count = 0;
+    int range_first = 0;  // --range A-B: the list's projects A to B (1-based, inclusive)
+    int range_last = 0;
+    std::string first_batch_option;  // the first batch-only option given, for messages
+};
+
 // `texstitch bake ...`.
 struct BakeArgs {
     bool help = false;                  // -h / --help: print usage_text() and nothing else
-    std::vector<std::string> projects;  // PROJECT.json files, as given (at most one)
+    std::vector<std::string> projects;  // PROJECT.json files, as given
     bool single_form = false;           // --model, --detail or --map: bake `single`, no project
     SingleStitchArgs single;
     std::string out_dir;  // -o: each project's textures go here
@@ -36,6 +51,10 @@ struct BakeArgs {
     // --gltf, --allow-source-dir, --threads. out_dir is left empty: the bake takes the folder
     // from `out_dir` above.
     BakeOptions options;
+    BatchArgs batch;
+    // A batch: more than one project, or --list. Each project's textures then go to
+    // out_dir/<project file stem>/.
+    bool is_batch() const { return projects.size() > 1 || !batch.list.empty(); }
 };
 
 // Parses the arguments after "bake" into *out, which must be a default BakeArgs. Returns "" or a

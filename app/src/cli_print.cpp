@@ -50,25 +50,6 @@ json stitch_json(const BakeResult& result, std::size_t i) {
     return s;
 }
 
-json bake_summary_json(const BakeResult& result) {
-    json j;
-    j["ok"] = true;
-    j["model"] = result.model.path;
-    j["texelsPadded"] = result.report.texels_padded;
-    j["stitches"] = json::array();
-    for (std::size_t i = 0; i < result.report.stitches.size(); ++i)
-        j["stitches"].push_back(stitch_json(result, i));
-    j["outputs"] = json::array();
-    for (const BakeOutput& o : result.outputs) {
-        j["outputs"].push_back(
-            {{"image", result.model.images[static_cast<std::size_t>(o.image)].name},
-             {"path", o.path}});
-    }
-    if (!result.gltf_written.empty()) j["gltf"] = result.gltf_written;
-    j["warnings"] = result.warnings;
-    return j;
-}
-
 // Scene-space bounds of every vertex.
 void model_bounds(const io::Model& model, glm::vec3* lo, glm::vec3* hi) {
     *lo = glm::vec3(1e30f);
@@ -120,6 +101,25 @@ json model_info_json(const std::string& path, const io::Model& model) {
 }
 
 }  // namespace
+
+nlohmann::json bake_summary_json(const BakeResult& result) {
+    json j;
+    j["ok"] = true;
+    j["model"] = result.model.path;
+    j["texelsPadded"] = result.report.texels_padded;
+    j["stitches"] = json::array();
+    for (std::size_t i = 0; i < result.report.stitches.size(); ++i)
+        j["stitches"].push_back(stitch_json(result, i));
+    j["outputs"] = json::array();
+    for (const BakeOutput& o : result.outputs) {
+        j["outputs"].push_back(
+            {{"image", result.model.images[static_cast<std::size_t>(o.image)].name},
+             {"path", o.path}});
+    }
+    if (!result.gltf_written.empty()) j["gltf"] = result.gltf_written;
+    j["warnings"] = result.warnings;
+    return j;
+}
 
 void print_bake_result(const BakeResult& result, bool as_json) {
     if (as_json) std::cout << bake_summary_json(result).dump(2) << "\n";

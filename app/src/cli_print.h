@@ -2,6 +2,7 @@
 // (--json, standard output); docs/command-line.md describes both.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "bake.h"
@@ -14,6 +15,10 @@ namespace texstitch::app {
 // project's warnings, then per stitch its warnings; without `as_json` also per stitch the faces
 // selected and texels written, each file written, or that nothing changed.
 void print_bake_result(const BakeResult& result, bool as_json);
+
+// The --json summary of a finished bake: ok, model, stitches, texelsPadded, outputs, gltf,
+// warnings.
+nlohmann::json bake_summary_json(const BakeResult& result);
 
 // A bake that failed with `error`, one line: "texstitch bake: ERROR" on standard error and, with
 // `as_json`, {"ok": false, "error", "exitCode"} on standard output.
