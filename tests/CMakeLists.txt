@@ -49,7 +49,7 @@ target_compile_definitions(test_e2e PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_AS
 target_link_libraries(test_e2e PRIVATE texstitch_bake texstitch_cpu_render texstitch_test_support nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_e2e PROPERTIES LABELS "e2e" DISCOVERY_TIMEOUT 60)
 
-add_executable(test_cli e2e/test_cli.cpp e2e/test_cli_args.cpp)
+add_executable(test_cli e2e/test_cli.cpp e2e/test_cli_args.cpp e2e/test_cli_batch.cpp)
 target_compile_definitions(test_cli PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}" TEXSTITCH_EXE="$<TARGET_FILE:texstitch>")
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_cli PRIVATE texstitch_bake nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)

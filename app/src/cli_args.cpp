@@ -17,6 +17,9 @@ usage:
                                           render the editor offscreen (no display needed)
   texstitch bake PROJECT.json -o OUT_DIR [--gltf OUT.gltf|OUT.glb]
                                           bake a project's stitches
+  texstitch bake A.json B.json ... -o OUT_ROOT [--list FILE] [--jobs N] [--memory-budget SIZE]
+                 [--fail-fast] [--force] [--slice I/N | --range FIRST-LAST] [--json]
+                                          bake many projects, each into OUT_ROOT/<file stem>/
   texstitch info MODEL [--json]           bounds, meshes and textures of a model
   texstitch bake --model M --detail D --center x,y,z --size w,h,d -o OUT_DIR
                  [--rotation qx,qy,qz,qw] [--target CHANNEL] [--no-facing] [--no-occlusion]
@@ -32,7 +35,17 @@ bake options:
                          and differs from the source in nothing else
   --json                 print a machine-readable summary on standard output
   --allow-source-dir     allow OUT_DIR to be a folder that holds source files
-  --threads N            worker threads (default: all cores)
+  --threads N            worker threads (default: all cores; in a batch, cores / jobs each)
+
+batch options (several projects, or --list):
+  --list FILE            project paths, one a line (# comments; relative to FILE's folder)
+  -j, --jobs N           projects baked at once (default: all cores)
+  --memory-budget SIZE   start a project only while the estimates of those running fit
+                         (e.g. 8G, 512M; default: half the machine's RAM)
+  --fail-fast            start no project after one failed
+  --force                also bake projects whose outputs are newer than all their inputs
+  --slice I/N            only the I-th (0-based) of N contiguous slices of the list (a farm task)
+  --range FIRST-LAST     only the list's projects FIRST to LAST (1-based, a chunk of frames)
   CHANNEL                baseColor (default), normal, metallicRoughness, occlusion, emissive,
                          height
   MODE                   over (default; also: replace), multiply, screen, overlay, add, max, min
@@ -50,6 +63,7 @@ exit codes:
   1  an output could not be written
   2  bad command line, or an output folder that would overwrite sources
   3  a model, image or project file is missing, malformed or invalid
+  4  a batch in which some project failed (the summary names them)
 )";
 }
 

@@ -166,9 +166,29 @@ struct Job {
 // finishes, and on a terminal the progress bar under them.
 class Reporter {
   public:
+    // Writes to its own duplicate of standard error: the image decoder points descriptor 2 at
+    // /dev/null while it decodes (io/src/image_io.cpp), which would swallow a line another job
+    // prints meanwhile.
     Reporter(std::size_t total, bool json_lines)
-        : total_(total), json_(json_lines), terminal_(isatty(STDERR_FILENO) == 1),
-          start_(std::chrono::steady_clock::now()) {}
+        : total_(total), json_(json_lines), start_(std::chrono::steady_clock::now()) {
+        const int fd = ::dup(STDERR_FILENO);
+        err_ = fd >= 0 ? ::fdopen(fd, "w") : nullptr;
+        if (!err_) err_ = stderr;
+        terminal_ = isatty(::fileno(err_)) == 1;
+    }
+    ~Reporter() {
+        if (err_ != stderr) std::fclose(err_);
+    }
+    Reporter(const Reporter&) = delete;
+    Reporter& operator=(const Reporter&) = delete;
+
+    // A line of the batch's own (the summary), in turn with the projects' lines.
+    void line(const std::string& text) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        clear_bar();
+        std::fprintf(err_, "%s\n", text.c_str());
+        std::fflush(err_);
+    }
 
     double elapsed() const {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -181,20 +201,20 @@ class Reporter {
         const std::string n = "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] ";
         if (job.status == Status::Baked) {
             for (const std::string& w : result->warnings)
-                std::fprintf(stderr, "%s: warning: %s\n", job.given.c_str(), w.c_str());
+                std::fprintf(err_, "%s: warning: %s\n", job.given.c_str(), w.c_str());
             for (std::size_t i = 0; i < result->report.stitches.size(); ++i) {
                 for (const Warning& w : result->report.stitches[i].warnings)
-                    std::fprintf(stderr, "%s: warning: stitch '%s': %s\n", job.given.c_str(),
+                    std::fprintf(err_, "%s: warning: stitch '%s': %s\n", job.given.c_str(),
                                  result->stitch_names[i].c_str(), w.message.c_str());
             }
-            std::fprintf(stderr, "%sbaked %s: %zu texture%s in %s (%.2f s)\n", n.c_str(),
+            std::fprintf(err_, "%sbaked %s: %zu texture%s in %s (%.2f s)\n", n.c_str(),
                          job.given.c_str(), result->outputs.size(),
                          result->outputs.size() == 1 ? "" : "s", job.out_dir.c_str(), job.seconds);
         } else if (job.status == Status::Skipped) {
-            std::fprintf(stderr, "%sskipped %s: up to date in %s\n", n.c_str(), job.given.c_str(),
+            std::fprintf(err_, "%sskipped %s: up to date in %s\n", n.c_str(), job.given.c_str(),
                          job.out_dir.c_str());
         } else {
-            std::fprintf(stderr, "%sfailed %s: %s\n", n.c_str(), job.given.c_str(),
+            std::fprintf(err_, "%sfailed %s: %s\n", n.c_str(), job.given.c_str(),
                          job.error.c_str());
         }
         if (json_) {
@@ -213,6 +233,7 @@ class Reporter {
             j["seconds"] = job.seconds;
             std::cout << j.dump() << "\n" << std::flush;
         }
+        std::fflush(err_);
         draw_bar();
     }
 
@@ -231,13 +252,13 @@ class Reporter {
 
   private:
     void clear_bar() {
-        if (terminal_ && drawn_) std::fputs("\r\033[K", stderr);
+        if (terminal_ && drawn_) std::fputs("\r\033[K", err_);
         drawn_ = false;
     }
     void draw_bar() {
         if (!terminal_) return;
-        std::fputs(progress_line(done_, total_, elapsed(), 30).c_str(), stderr);
-        std::fflush(stderr);
+        std::fputs(progress_line(done_, total_, elapsed(), 30).c_str(), err_);
+        std::fflush(err_);
         drawn_ = true;
     }
 
@@ -245,7 +266,8 @@ class Reporter {
     std::size_t total_;
     std::size_t done_ = 0;
     bool json_;
-    bool terminal_;
+    std::FILE* err_ = nullptr;
+    bool terminal_ = false;
     bool drawn_ = false;
     std::chrono::steady_clock::time_point start_;
 };
@@ -461,11 +483,17 @@ int run_batch(const BakeArgs& a) {
     }
     std::string names;
     for (const Job* j : failed) names += (names.empty() ? "" : ", ") + j->given;
-    std::fprintf(stderr, "batch: %zu baked, %zu skipped (up to date), %zu failed", baked, skipped,
-                 failed.size());
-    if (not_started > 0) std::fprintf(stderr, ", %zu not started (--fail-fast)", not_started);
-    std::fprintf(stderr, " in %.1f s%s%s\n", reporter.elapsed(), failed.empty() ? "" : ": failed ",
-                 names.c_str());
+    char counts[160];
+    std::snprintf(counts, sizeof counts, "batch: %zu baked, %zu skipped (up to date), %zu failed",
+                  baked, skipped, failed.size());
+    std::string summary = counts;
+    if (not_started > 0)
+        summary += ", " + std::to_string(not_started) + " not started (--fail-fast)";
+    char took[64];
+    std::snprintf(took, sizeof took, " in %.1f s", reporter.elapsed());
+    summary += took;
+    if (!failed.empty()) summary += ": failed " + names;
+    reporter.line(summary);
     if (a.json) {
         json s;
         s["summary"] = true;
