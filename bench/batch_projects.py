@@ -2,7 +2,9 @@
 """Writes N texstitch projects over the shared models (../shared/assets) for the batch benchmark
 and the farm test: project_000.json ... in OUT_DIR, and OUT_DIR/list.txt naming them in order.
 
-usage: bench/batch_projects.py N OUT_DIR [ASSETS_DIR]
+usage: bench/batch_projects.py N OUT_DIR [ASSETS_DIR] [--light]
+
+--light: only the models with small textures (Duck, BoxTextured, CesiumMan), for quick tests.
 
 Each project is one stitch on one of five models (Duck, BoxTextured, WaterBottle, CesiumMan,
 Avocado, in turn), its box nudged a little per project so no two bakes are the same; the models and
@@ -26,18 +28,22 @@ MODELS = [
 
 
 def main():
-    if len(sys.argv) < 3:
+    args = [a for a in sys.argv[1:] if a != "--light"]
+    models = MODELS
+    if "--light" in sys.argv[1:]:
+        models = [m for m in MODELS if m[0].split("/")[0] in ("Duck", "BoxTextured", "CesiumMan")]
+    if len(args) < 2:
         sys.exit(__doc__)
-    n = int(sys.argv[1])
-    out = os.path.abspath(sys.argv[2])
+    n = int(args[0])
+    out = os.path.abspath(args[1])
     here = os.path.dirname(os.path.abspath(__file__))
-    assets = os.path.abspath(sys.argv[3] if len(sys.argv) > 3 else
+    assets = os.path.abspath(args[2] if len(args) > 2 else
                              os.path.join(here, "..", "..", "shared", "assets"))
     os.makedirs(out, exist_ok=True)
     names = []
     for i in range(n):
-        model, detail, center, size = MODELS[i % len(MODELS)]
-        k = i // len(MODELS)
+        model, detail, center, size = models[i % len(models)]
+        k = i // len(models)
         scale = 1.0 + 0.02 * (k % 5)  # a little larger every round, back after five
         project = {
             "version": 1,

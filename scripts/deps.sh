@@ -10,6 +10,9 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
+# Only for scripts/farm-test.sh (`scripts/deps.sh --farm`): a single-node Slurm on this machine.
+FARM_PACKAGES=(slurm-wlm munge)
+if [ "${1:-}" = "--farm" ]; then PACKAGES=("${FARM_PACKAGES[@]}"); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -10,6 +10,9 @@ JOBS=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j "$JOBS"
 ctest --test-dir build --output-on-failure -j "$JOBS"
+# The farm recipe of docs/farm.md, for real: a single-node Slurm started here bakes an array job's
+# slices of a project list, checked byte for byte against a local batch (about 40 s).
+scripts/farm-test.sh build/app/texstitch
 
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTEXSTITCH_SANITIZE=ON -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$JOBS"
