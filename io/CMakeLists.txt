@@ -2,6 +2,7 @@
 # OpenImageIO, projects through nlohmann-json. Depends on the stitch module's plain types only.
 add_library(texstitch_io
   src/files.cpp
+  src/text.cpp
   src/image_io.cpp
   src/model.cpp
   src/gltf_loader.cpp

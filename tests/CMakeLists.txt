@@ -37,7 +37,7 @@ target_link_libraries(texstitch_cpu_render PUBLIC texstitch::stitch PRIVATE texs
 add_executable(render_view tools/render_view.cpp)
 target_link_libraries(render_view PRIVATE texstitch_cpu_render texstitch::io texstitch_warnings)
 
-add_executable(test_io io/test_files.cpp io/test_image_io.cpp io/test_model.cpp
+add_executable(test_io io/test_files.cpp io/test_text.cpp io/test_image_io.cpp io/test_model.cpp
                        io/test_gltf_loader.cpp io/test_obj_loader.cpp io/test_project.cpp
                        io/test_gltf_writer.cpp)
 target_compile_definitions(test_io PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
@@ -69,7 +69,12 @@ gtest_discover_tests(test_screenshot PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60
 
 # Engine tests draw into an OSMesa context; they link Mesa's libOSMesa as their GL provider.
 find_library(OSMESA_LIBRARY OSMesa)
-if(OSMESA_LIBRARY)
+if(TEXSTITCH_GL_TESTS AND NOT OSMESA_LIBRARY)
+  message(FATAL_ERROR "libOSMesa not found, so the GL tests (label gl) cannot be built: install "
+                      "libosmesa6-dev (scripts/deps.sh does), or configure with "
+                      "-DTEXSTITCH_GL_TESTS=OFF to build without them")
+endif()
+if(TEXSTITCH_GL_TESTS)
   add_library(texstitch_offscreen STATIC support/osmesa_context.cpp support/image_compare.cpp
                                          support/scaled_sample.cpp)
   target_compile_definitions(texstitch_offscreen PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -89,8 +94,6 @@ if(OSMESA_LIBRARY)
   target_link_libraries(test_editor_window PRIVATE texstitch_offscreen texstitch_editor_ui GTest::gtest_main texstitch_warnings)
   gtest_discover_tests(test_editor_window PROPERTIES LABELS "gl" DISCOVERY_TIMEOUT 60
                        ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")
-else()
-  message(WARNING "libOSMesa not found: the GL tests (label gl) are not built")
 endif()
 
 add_executable(test_editor editor/test_placement.cpp editor/test_document.cpp)

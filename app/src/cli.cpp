@@ -13,7 +13,7 @@ namespace texstitch::app {
 namespace {
 
 int bake_usage_error(const std::string& message) {
-    std::fprintf(stderr, "texstitch bake: %s (see texstitch bake --help)\n", message.c_str());
+    print_line(stderr, "texstitch bake: " + message + " (see texstitch bake --help)");
     return kExitUsage;
 }
 
@@ -58,7 +58,7 @@ int run_bake_command(const std::vector<std::string>& args) {
     } else {
         const std::string err = io::load_project(a.projects[0], &project, &result.warnings);
         if (!err.empty()) {
-            std::fprintf(stderr, "texstitch bake: %s\n", err.c_str());
+            print_line(stderr, "texstitch bake: " + err);
             return kExitBadInput;
         }
     }
@@ -79,7 +79,7 @@ int run_info_command(const std::vector<std::string>& args) {
     InfoArgs a;
     const std::string usage = parse_info_args(args, &a);
     if (!usage.empty()) {
-        std::fprintf(stderr, "texstitch info: %s\n", usage.c_str());
+        print_line(stderr, "texstitch info: " + usage);
         return kExitUsage;
     }
     if (a.help) {
@@ -89,7 +89,7 @@ int run_info_command(const std::vector<std::string>& args) {
     io::Model model;
     const std::string err = io::load_model(a.model, &model);
     if (!err.empty()) {
-        std::fprintf(stderr, "texstitch info: %s\n", err.c_str());
+        print_line(stderr, "texstitch info: " + err);
         return kExitBadInput;
     }
     print_model_info(a.model, model, a.json);

@@ -5,11 +5,18 @@
 #include <cstdio>
 #include <iostream>
 
+#include "texstitch/io/text.h"
+
 using nlohmann::json;
 
 namespace texstitch::app {
 
 namespace {
+
+// Names from a file may not be UTF-8: replaced (U+FFFD) rather than letting dump() throw.
+std::string dump_json(const nlohmann::json& j) {
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 json warning_json(const Warning& w) {
     json j;
@@ -121,25 +128,29 @@ json model_info_json(const std::string& path, const io::Model& model) {
 
 }  // namespace
 
+void print_line(std::FILE* to, const std::string& text) {
+    std::fputs((io::printable(text) + "\n").c_str(), to);
+}
+
 void print_bake_result(const BakeResult& result, bool as_json) {
-    if (as_json) std::cout << bake_summary_json(result).dump(2) << "\n";
-    for (const std::string& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (as_json) std::cout << dump_json(bake_summary_json(result)) << "\n";
+    for (const std::string& w : result.warnings) print_line(stderr, "warning: " + w);
     const StackReport& report = result.report;
     for (std::size_t i = 0; i < report.stitches.size(); ++i) {
         const StitchReport& r = report.stitches[i];
-        const char* name = result.stitch_names[i].c_str();
+        const std::string& name = result.stitch_names[i];
         if (!as_json) {
-            std::fprintf(stderr, "stitch '%s': %zu faces selected, %zu texels written\n", name,
-                         r.faces_selected, r.texels_written);
+            print_line(stderr, "stitch '" + name + "': " + std::to_string(r.faces_selected) +
+                                   " faces selected, " + std::to_string(r.texels_written) +
+                                   " texels written");
         }
         for (const Warning& w : r.warnings)
-            std::fprintf(stderr, "warning: stitch '%s': %s\n", name, w.message.c_str());
+            print_line(stderr, "warning: stitch '" + name + "': " + w.message);
     }
     if (as_json) return;
-    for (const BakeOutput& o : result.outputs) std::fprintf(stderr, "wrote %s\n", o.path.c_str());
-    if (!result.gltf_written.empty())
-        std::fprintf(stderr, "wrote %s\n", result.gltf_written.c_str());
-    if (result.outputs.empty()) std::fprintf(stderr, "no texture changed; nothing written\n");
+    for (const BakeOutput& o : result.outputs) print_line(stderr, "wrote " + o.path);
+    if (!result.gltf_written.empty()) print_line(stderr, "wrote " + result.gltf_written);
+    if (result.outputs.empty()) print_line(stderr, "no texture changed; nothing written");
 }
 
 void print_bake_error(const std::string& error, ExitCode code, bool as_json) {
@@ -148,29 +159,30 @@ void print_bake_error(const std::string& error, ExitCode code, bool as_json) {
         j["ok"] = false;
         j["error"] = error;
         j["exitCode"] = static_cast<int>(code);
-        std::cout << j.dump(2) << "\n";
+        std::cout << dump_json(j) << "\n";
     }
-    std::fprintf(stderr, "texstitch bake: %s\n", error.c_str());
+    print_line(stderr, "texstitch bake: " + error);
 }
 
 void print_model_info(const std::string& path, const io::Model& model, bool as_json) {
     if (as_json) {
-        std::cout << model_info_json(path, model).dump(2) << "\n";
+        std::cout << dump_json(model_info_json(path, model)) << "\n";
         return;
     }
     glm::vec3 lo, hi;
     model_bounds(model, &lo, &hi);
-    std::printf("%s: %zu triangles in %zu primitives\n", path.c_str(), triangle_count(model),
-                model.scene.primitives.size());
+    print_line(stdout, path + ": " + std::to_string(triangle_count(model)) + " triangles in " +
+                           std::to_string(model.scene.primitives.size()) + " primitives");
     std::printf("bounds: (%g, %g, %g) to (%g, %g, %g)\n", static_cast<double>(lo.x),
                 static_cast<double>(lo.y), static_cast<double>(lo.z), static_cast<double>(hi.x),
                 static_cast<double>(hi.y), static_cast<double>(hi.z));
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
-        std::printf("image %zu: %s %dx%d%s\n", i, model.images[i].name.c_str(), s.width, s.height,
-                    model.images[i].path.empty() ? " (embedded)" : "");
+        print_line(stdout, "image " + std::to_string(i) + ": " + model.images[i].name + " " +
+                               std::to_string(s.width) + "x" + std::to_string(s.height) +
+                               (model.images[i].path.empty() ? " (embedded)" : ""));
     }
-    for (const std::string& w : model.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& w : model.warnings) print_line(stderr, "warning: " + w);
 }
 
 }  // namespace texstitch::app

@@ -2,6 +2,7 @@
 // (--json, standard output); docs/command-line.md describes both.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 #include "bake.h"
@@ -13,6 +14,11 @@ namespace texstitch::app {
 // one JSON document on standard output. On standard error, one line each: the loader's and the
 // project's warnings, then per stitch its warnings; without `as_json` also per stitch the faces
 // selected and texels written, each file written, or that nothing changed.
+// Writes `text` and a newline to `to` as one line of valid UTF-8: control bytes and bytes that
+// are not UTF-8 (a file's own, quoted in a message) are escaped as \xNN (io::printable). Every
+// line the command line prints goes through it.
+void print_line(std::FILE* to, const std::string& text);
+
 void print_bake_result(const BakeResult& result, bool as_json);
 
 // A bake that failed with `error`, one line: "texstitch bake: ERROR" on standard error and, with

@@ -11,6 +11,7 @@
 #include "editor/editor.h"
 #include "editor/keys.h"
 #include "host.h"
+#include "texstitch/io/text.h"
 
 namespace texstitch::app {
 
@@ -29,7 +30,11 @@ static_assert(editor::kKeySpace == GLFW_KEY_SPACE && editor::kKeyEscape == GLFW_
               GLFW_KEY_A == 'A' && GLFW_KEY_Z == 'Z');
 
 void on_glfw_error(int code, const char* text) {
-    std::fprintf(stderr, "texstitch: GLFW error %d: %s\n", code, text);
+    std::fputs((io::printable("texstitch: GLFW error " + std::to_string(code) + ": " +
+                              (text ? text : "")) +
+                "\n")
+                   .c_str(),
+               stderr);
 }
 
 void on_drop(GLFWwindow* window, int count, const char** paths) {
@@ -67,7 +72,7 @@ int run_editor_window(const std::string& input) {
         editor::Editor editor;
         const std::string err = editor.init();
         if (!err.empty()) {
-            std::fprintf(stderr, "texstitch: %s\n", err.c_str());
+            std::fputs((io::printable("texstitch: " + err) + "\n").c_str(), stderr);
             code = 1;
         } else {
             ImGui_ImplGlfw_InitForOpenGL(window, true);

@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "texstitch/io/text.h"
 #include "bake.h"
 #include "editor/editor.h"
 #include "host.h"
@@ -84,7 +85,7 @@ int draw_and_write(const ScreenshotOptions& options, GLuint fbo) {
     editor::Editor editor;
     const std::string err = editor.init();
     if (!err.empty()) {
-        std::fprintf(stderr, "texstitch: --screenshot: %s\n", err.c_str());
+        std::fputs((io::printable("texstitch: --screenshot: " + err) + "\n").c_str(), stderr);
         return kExitWriteFailed;
     }
     ImGuiIO& io = ImGui::GetIO();
@@ -95,7 +96,7 @@ int draw_and_write(const ScreenshotOptions& options, GLuint fbo) {
     if (!options.input.empty()) {
         const std::string e = editor.open(options.input);
         if (!e.empty()) {
-            std::fprintf(stderr, "texstitch: %s\n", e.c_str());
+            std::fputs((io::printable("texstitch: " + e) + "\n").c_str(), stderr);
             return kExitBadInput;  // nothing written for a file that would not open
         }
     }
@@ -120,7 +121,7 @@ int draw_and_write(const ScreenshotOptions& options, GLuint fbo) {
     like.colour_space = "sRGB";
     const std::string w = io::write_image_atomic(options.out, shot, like);
     if (!w.empty()) {
-        std::fprintf(stderr, "texstitch: %s\n", w.c_str());
+        std::fputs((io::printable("texstitch: " + w) + "\n").c_str(), stderr);
         return kExitWriteFailed;
     }
     return kExitOk;
@@ -131,7 +132,7 @@ int draw_and_write(const ScreenshotOptions& options, GLuint fbo) {
 int run_screenshot(const ScreenshotOptions& options) {
     EglContext egl;
     if (!egl.ok()) {
-        std::fprintf(stderr, "texstitch: --screenshot: %s\n", egl.error().c_str());
+        std::fputs((io::printable("texstitch: --screenshot: " + egl.error()) + "\n").c_str(), stderr);
         return kExitWriteFailed;
     }
     GLuint fbo = 0, colour = 0, depth = 0;

@@ -7,6 +7,7 @@
 
 #include "bake.h"
 #include "cli.h"
+#include "cli_print.h"
 #include "host.h"
 
 namespace {
@@ -88,8 +89,7 @@ int main(int argc, char** argv) {
                 return kExitUsage;
             }
         } else if (!a.empty() && a[0] == '-') {
-            std::fprintf(stderr, "texstitch: unknown option %s (see texstitch --help)\n",
-                         a.c_str());
+            print_line(stderr, "texstitch: unknown option " + a + " (see texstitch --help)");
             return kExitUsage;
         } else if (input.empty()) {
             input = a;

@@ -12,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "loader_common.h"
+#include "texstitch/io/text.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
 
@@ -328,7 +329,29 @@ std::string parse_gltf(const std::string& path, const LoadLimits& limits, Parsed
                : loader.LoadASCIIFromString(&out->m, &terr, &twarn,
                                             reinterpret_cast<const char*>(bytes.data()),
                                             static_cast<unsigned>(bytes.size()), out->base_dir);
-    if (!ok) return name + ": " + first_line(terr.empty() ? "not a valid glTF file" : terr);
+    if (!ok) {
+        // A JSON syntax error in plain words, never nlohmann's message with the file's bytes.
+        std::string syntax;
+        if (!binary) {
+            syntax = json_syntax_error(reinterpret_cast<const char*>(bytes.data()), bytes.size(), 0,
+                                       "glTF JSON");
+        } else if (bytes.size() >= 20) {
+            std::uint32_t length;
+            std::memcpy(&length, bytes.data() + 12, 4);
+            const std::size_t n = std::min<std::size_t>(length, bytes.size() - 20);
+            syntax = json_syntax_error(reinterpret_cast<const char*>(bytes.data()) + 20, n, 20,
+                                       "glTF JSON");
+        }
+        if (!syntax.empty()) return name + ": " + syntax;
+        std::string reason = first_line(terr.empty() ? "not a valid glTF file" : terr);
+        // Any other message of nlohmann's inside tinygltf's, without its tag.
+        const std::size_t tag = reason.find("[json.exception.");
+        if (tag != std::string::npos) {
+            const std::size_t end = reason.find("] ", tag);
+            reason.erase(tag, end == std::string::npos ? std::string::npos : end + 2 - tag);
+        }
+        return name + ": " + printable(reason);
+    }
     for (const std::string& ext : out->m.extensionsRequired) {
         if (ext == "KHR_draco_mesh_compression")
             return name +

@@ -1,4 +1,5 @@
 #include "texstitch/io/project.h"
+#include "texstitch/io/text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -234,10 +235,10 @@ std::string parse_project(const std::string& text, const std::string& name,
     json doc;
     try {
         doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return name + ": not valid JSON (at byte " + std::to_string(e.byte) + ")";
     } catch (const json::exception&) {
-        return name + ": not valid JSON (a number out of range)";
+        // What is wrong where, in plain words, never nlohmann's message with the file's bytes.
+        const std::string why = json_syntax_error(text.data(), text.size(), 0, "project JSON");
+        return name + ": " + (why.empty() ? std::string("the project JSON is not valid") : why);
     }
     Parser p{name, warnings};
     if (!doc.is_object()) return name + ": a project must be a JSON object";

@@ -8,9 +8,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -50,6 +52,139 @@ int lines(const std::string& s) {
 
 std::string q(const std::string& s) {
     return "'" + s + "'";
+}
+
+// Is `s` well-formed UTF-8 with no control byte but the line ends? (Decoded here by code point:
+// a sequence must not be overlong, a surrogate or above U+10FFFF.)
+bool readable_lines(const std::string& s, std::string* why) {
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == '\n') {
+            ++i;
+            continue;
+        }
+        if (c < 0x20 || c == 0x7F) {
+            *why = "control byte " + std::to_string(c) + " at " + std::to_string(i);
+            return false;
+        }
+        int n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+        if (n == 0 || i + n > s.size()) {
+            *why = "bad UTF-8 lead byte at " + std::to_string(i);
+            return false;
+        }
+        std::uint32_t cp = n == 1 ? c : c & (0x7F >> n);
+        for (int k = 1; k < n; ++k) {
+            const unsigned char d = static_cast<unsigned char>(s[i + k]);
+            if ((d >> 6) != 2) {
+                *why = "bad UTF-8 continuation at " + std::to_string(i + k);
+                return false;
+            }
+            cp = (cp << 6) | (d & 0x3F);
+        }
+        const std::uint32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (cp < least[n] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) {
+            *why = "ill-formed UTF-8 sequence at " + std::to_string(i);
+            return false;
+        }
+        i += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+std::vector<std::uint8_t> read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+}
+
+// Byte flips and truncations (fixed seed) of a GLB (Duck) and a .gltf (BoxTextured, its buffer
+// and texture beside it) through `bake`: whatever the damage, every line on standard error is
+// valid UTF-8 without control bytes, nothing says "json.exception", the exit code is 0 (the
+// damage was harmless) or 3 (a malformed model) with one line naming the file, and nothing is
+// written. A JSON syntax error says what and where in plain words: the issue's own case, a byte
+// 0xBF flipped into a name, is named at its byte. (32 runs of the executable, about 0.3 s of CPU
+// each; tests/io/test_text.cpp covers the messages themselves case by case.)
+TEST(cli, damaged_models_get_one_readable_line_and_no_output) {
+    test::TempDir t;
+    {
+        io::ImageFileInfo like;
+        like.file_type = "uint8";
+        Image tiny;
+        tiny.width = tiny.height = 4;
+        tiny.channels = 3;
+        tiny.pixels.assign(4 * 4 * 3, 200);
+        ASSERT_EQ(io::write_image_atomic(t.file("tiny.png"), tiny, like), "");
+    }
+    const std::string detail = q(t.file("tiny.png"));
+    struct Source {
+        const char* asset;
+        const char* name;       // the damaged copy's file name
+        std::size_t json_at;    // where the JSON starts in the file
+    };
+    const std::vector<std::uint8_t> glb = read_bytes(test::asset("Duck/Duck.glb"));
+    ASSERT_GT(glb.size(), 20u);
+    std::uint32_t json_length;
+    std::memcpy(&json_length, glb.data() + 12, 4);
+    for (const char* side : {"BoxTextured0.bin", "CesiumLogoFlat.png"})
+        std::filesystem::copy_file(test::asset(std::string("BoxTextured/") + side), t.file(side));
+    std::mt19937 rng(13);
+    int errors = 0, syntax = 0, runs = 0;
+    for (const Source& src : {Source{"Duck/Duck.glb", "damaged.glb", 20},
+                              Source{"BoxTextured/BoxTextured.gltf", "damaged.gltf", 0}}) {
+        SCOPED_TRACE(src.asset);
+        const std::vector<std::uint8_t> good = read_bytes(test::asset(src.asset));
+        const std::size_t json_end = src.json_at ? 20 + json_length : good.size();
+        ASSERT_LE(json_end, good.size());
+        // The issue's case: the byte after "com" of the first "componentType" becomes 0xBF.
+        const std::string text(good.begin(), good.begin() + static_cast<long>(json_end));
+        const std::size_t key = text.find("\"componentType\"");
+        ASSERT_NE(key, std::string::npos);
+        std::vector<std::vector<std::uint8_t>> damaged;
+        damaged.push_back(good);
+        damaged.back()[key + 4] = 0xBF;
+        const std::uint8_t nasty[] = {0xBF, 0xFF, 0xC0, 0x00, 0x1B, 0x0A, '"', '{', ']', ','};
+        for (int i = 0; i < 10; ++i) {  // flips in the JSON, half of them nasty bytes
+            std::vector<std::uint8_t> d = good;
+            const std::size_t at = src.json_at + rng() % (json_end - src.json_at);
+            d[at] = (i % 2) ? nasty[rng() % sizeof nasty] : static_cast<std::uint8_t>(rng());
+            damaged.push_back(d);
+        }
+        for (int i = 0; i < 1; ++i) {  // a flip anywhere
+            std::vector<std::uint8_t> d = good;
+            d[rng() % d.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+            damaged.push_back(d);
+        }
+        for (int i = 0; i < 4; ++i) {  // cut short, half of them inside the JSON
+            std::vector<std::uint8_t> d = good;
+            d.resize((i % 2) ? rng() % json_end : rng() % d.size());
+            damaged.push_back(d);
+        }
+        for (std::size_t k = 0; k < damaged.size(); ++k) {
+            t.write(src.name, damaged[k]);
+            const std::string out = t.file("out" + std::to_string(runs++));
+            // A box far from the model: a harmless damage bakes nothing, quickly.
+            const Result r = run("bake --model " + q(t.file(src.name)) + " --detail " + detail +
+                                     " --center 100,100,100 --size 1,1,1 -o " + q(out),
+                                 t);
+            std::string why;
+            EXPECT_TRUE(readable_lines(r.err, &why)) << "mutation " << k << ": " << why;
+            EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+            EXPECT_TRUE(r.code == 0 || r.code == 3) << "mutation " << k << " exit " << r.code;
+            EXPECT_FALSE(std::filesystem::exists(out) && !std::filesystem::is_empty(out));
+            if (r.code != 3) continue;
+            ++errors;
+            EXPECT_EQ(lines(r.err), 1) << r.err;
+            EXPECT_EQ(r.err.rfind(std::string("texstitch bake: ") + src.name + ": ", 0), 0u)
+                << r.err;
+            syntax += r.err.find("the glTF JSON is not valid at byte ") != std::string::npos;
+            if (k == 0) {
+                EXPECT_EQ(r.err, std::string("texstitch bake: ") + src.name +
+                                     ": the glTF JSON is not valid at byte " +
+                                     std::to_string(key + 4) + " (a name is not valid UTF-8)\n");
+            }
+        }
+    }
+    EXPECT_GE(errors, 12) << "of " << runs;
+    EXPECT_GE(syntax, 6) << "of " << runs;
 }
 
 TEST(cli, help_and_usage_errors) {

@@ -83,7 +83,9 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
         const char* json;
         const char* needle;
     } cases[] = {
-        {"not json", "not valid JSON"},
+        // "n" could begin null; byte 1, "o", cannot continue it.
+        {"not json", "the project JSON is not valid at byte 1 (a value is not a number, string, "
+                     "true, false or null)"},
         {"[1, 2]", "JSON object"},
         {R"({"model": "m.gltf"})", "no 'version'"},
         {R"({"version": 2, "model": "m.gltf"})", "version 2"},
@@ -134,7 +136,8 @@ TEST(project, wrong_types_and_unknown_versions_are_refused_naming_the_field) {
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "mask": ""}]})",
          "stitches[0].mask is empty"},
         // Found by fuzz_project: numbers beyond double, and beyond float.
-        {R"({"version": 1e99999, "model": "m"})", "not valid JSON"},
+        {R"({"version": 1e99999, "model": "m"})",
+         "the project JSON is not valid at byte 12 (a number is too large)"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [1e300,0,0], "size": [1,1,1]}]})",
          "stitches[0].center holds a value that is not a finite number"},
         {R"({"version": 1, "model": "m", "stitches": [{"detail": "d.png", "center": [0,0,0], "size": [1,1,1], "opacity": 1e100}]})",

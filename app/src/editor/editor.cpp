@@ -35,6 +35,7 @@
 #include "editor/panels/common.h"
 #include "editor/placement.h"
 #include "texstitch/io/files.h"
+#include "texstitch/io/text.h"
 
 namespace fs = std::filesystem;
 
@@ -167,17 +168,22 @@ std::string Editor::init() {
     return {};
 }
 
-void Editor::info(const std::string& text) {
+// Messages quote files (names, paths, a loader's reason): each line is made valid UTF-8 with
+// control bytes escaped, so the log and the status bar show what a terminal would.
+void Editor::info(const std::string& raw) {
+    const std::string text = io::printable(raw);
     log_.push_back({LogEntry::Level::Info, text});
     status_ = {LogEntry::Level::Info, text};
     ui_->scroll_log = true;
 }
-void Editor::warn(const std::string& text) {
+void Editor::warn(const std::string& raw) {
+    const std::string text = io::printable(raw);
     log_.push_back({LogEntry::Level::Warning, text});
     status_ = {LogEntry::Level::Warning, "Warning: " + text};
     ui_->scroll_log = true;
 }
-void Editor::error(const std::string& text) {
+void Editor::error(const std::string& raw) {
+    const std::string text = io::printable(raw);
     log_.push_back({LogEntry::Level::Error, text});
     status_ = {LogEntry::Level::Error, "Error: " + text};
     ui_->scroll_log = true;
