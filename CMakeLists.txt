@@ -11,6 +11,9 @@ endif()
 
 option(TEXSTITCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TEXSTITCH_BUILD_BENCH "Build the Google Benchmark suite" ON)
+# The GL tests (label gl) need Mesa's libOSMesa. Missing, configuring fails unless this is OFF:
+# a suite that silently lost its GL tests would still look green.
+option(TEXSTITCH_GL_TESTS "Build the GL tests (label gl); requires libOSMesa" ON)
 option(TEXSTITCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TEXSTITCH_WERROR "Treat warnings as errors" OFF)
 # libFuzzer targets for the file parsers (tests/fuzz, docs/fuzzing.md). Needs Clang; builds only

@@ -9,7 +9,14 @@ JOBS=$(nproc)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j "$JOBS"
-ctest --test-dir build --output-on-failure -j "$JOBS"
+ctest --test-dir build --output-on-failure -j "$JOBS" 2>&1 | tee build/ctest.log
+# The GL tests must have run: none (OSMesa gone, a test lost) or a skipped one fails the run.
+gl_tests=$(sed -n 's/^gl *=.*(\([0-9]*\) tests\{0,1\})$/\1/p' build/ctest.log)
+echo "GL tests run: ${gl_tests:-0}"
+if [ "${gl_tests:-0}" -eq 0 ] || grep -qE '\*\*\*Skipped|Not Run' build/ctest.log; then
+  echo "the GL tests (label gl) did not all run" >&2
+  exit 1
+fi
 
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTEXSTITCH_SANITIZE=ON -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$JOBS"
@@ -21,7 +28,7 @@ LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
 # The GL tests: memory errors in our engine are still caught; leak checking is off because the
 # GL driver (Mesa's llvmpipe and LLVM, not instrumented) keeps allocations past exit.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L gl
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L gl --no-tests=error
 
 # The fuzzers (Clang, ASan + UBSan), each for FUZZ_SECONDS from the seed corpus in the repository.
 # New inputs go to a scratch folder, so the repository's corpus is only read; a crash leaves its
@@ -31,13 +38,17 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DTEXSTITCH_FUZZ=ON -DTEXSTITCH_BUILD_TESTS=OFF -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$JOBS"
 mkdir -p build-fuzz/artifacts
-for target in gltf project image; do
+# The image path is one target per decoder family, each for a third of that (at least 5 s).
+FUZZ_IMAGE_SECONDS=$(( FUZZ_SECONDS / 3 > 5 ? FUZZ_SECONDS / 3 : 5 ))
+for target in gltf project image_png image_jpeg image_tiff image_exr image_small; do
   scratch=$(mktemp -d)
-  echo "fuzz_$target: ${FUZZ_SECONDS} s"
+  seconds=$FUZZ_SECONDS
+  case $target in image_*) seconds=$FUZZ_IMAGE_SECONDS ;; esac
+  echo "fuzz_$target: ${seconds} s"
   log=build-fuzz/fuzz_$target.log
   if ! ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0 \
        LSAN_OPTIONS=suppressions="$PWD/tests/lsan.supp":print_suppressions=0 \
-       build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$FUZZ_SECONDS" -timeout=10 \
+       build-fuzz/tests/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=10 \
          -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ \
          "$scratch" tests/fuzz/corpus/$target >"$log" 2>&1; then
     tail -n 60 "$log"

@@ -33,7 +33,8 @@ class EditorWindow : public ::testing::Test {
   protected:
     void SetUp() override {
         ctx_ = std::make_unique<test::OffscreenContext>(kWidth, kHeight);
-        if (!ctx_->ok()) GTEST_SKIP() << ctx_->error();
+        // A context that cannot be made fails the test, never skips it.
+        ASSERT_TRUE(ctx_->ok()) << "no OSMesa GL 3.3 context: " << ctx_->error();
         editor_ = std::make_unique<editor::Editor>();
         ASSERT_EQ(editor_->init(), "");
         ImGuiIO& io = ImGui::GetIO();

@@ -64,10 +64,9 @@ void expect_matches_baseline(const Image& shot, const std::string& variant = "")
     EXPECT_TRUE(r.ok) << r.message;
 }
 
-#define REQUIRE_GL(ctx)                             \
-    if (!(ctx).ok()) GTEST_SKIP() << (ctx).error(); \
-    do {                                            \
-    } while (false)
+// A context that cannot be made fails the test (never a skip: a GL test that vanished would
+// leave the suite green).
+#define REQUIRE_GL(ctx) ASSERT_TRUE((ctx).ok()) << "no OSMesa GL 3.3 context: " << (ctx).error()
 
 TEST(engine_viewport, sample_model_matches_its_baseline_lit_and_unlit) {
     test::OffscreenContext ctx(kWidth, kHeight);

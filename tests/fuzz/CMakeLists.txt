@@ -1,7 +1,20 @@
 # libFuzzer targets (docs/fuzzing.md): the glTF/GLB scene loader, the project parser and the image
-# path (decode, then prepare as a detail). Each reads its seed corpus from corpus/<name>.
-foreach(target gltf project image)
+# path (decode, then prepare as a detail), the last as one target per decoder family. Each reads
+# its seed corpus from corpus/<name>.
+foreach(target gltf project)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE texstitch::io texstitch::stitch texstitch_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+set(image_families png jpeg tiff exr small)
+set(image_names_png "f.png")
+set(image_names_jpeg "f.jpg")
+set(image_names_tiff "f.tif")
+set(image_names_exr "f.exr")
+set(image_names_small "f.tga f.bmp f.hdr")
+foreach(family ${image_families})
+  add_executable(fuzz_image_${family} fuzz_image.cpp)
+  target_compile_definitions(fuzz_image_${family} PRIVATE FUZZ_IMAGE_NAMES="${image_names_${family}}")
+  target_link_libraries(fuzz_image_${family} PRIVATE texstitch::io texstitch::stitch texstitch_warnings)
+  target_link_options(fuzz_image_${family} PRIVATE -fsanitize=fuzzer)
 endforeach()
