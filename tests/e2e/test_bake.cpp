@@ -145,13 +145,13 @@ struct PsnrCase {
 // projector. Only opaque detail pixels on surfaces facing the projector within 60 degrees count.
 TEST(e2e, stamped_rose_reproduces_the_detail_seen_from_the_projector) {
     const PsnrCase cases[] = {
-        // Measured 33.9 dB: the bottle's 2048 texture is 2.8x coarser than the rose.
+        // Measured 38.7 dB (RelWithDebInfo, this commit): the bottle's 2048 texture is 2.8x coarser than the rose.
         {"WaterBottle/glTF/WaterBottle.gltf", test::box_at({0, 0, 0.06f}, {0.08f, 0.08f, 0.06f}),
          128, 30.0},
-        // Measured 31.5 dB on the chest, neck and arms (1024 texture).
+        // Measured 34.2 dB on the chest, neck and arms (1024 texture).
         {"CesiumMan/glTF/CesiumMan.gltf", test::box_at({0, 1.1f, 0.15f}, {0.3f, 0.3f, 0.3f}), 64,
          28.0},
-        // Measured 35.0 dB: the Avocado's skin, 2048 texture, organic curvature.
+        // Measured 33.6 dB: the Avocado's skin, 2048 texture, organic curvature.
         {"Avocado/glTF/Avocado.gltf", test::box_at({0, 0.03f, 0.02f}, {0.02f, 0.02f, 0.03f}), 128,
          30.0},
     };

@@ -246,7 +246,11 @@ TEST(material_bake, flat_detail_leaves_a_real_normal_map_byte_identical) {
     box.center = {0.0f, 0.0f, 0.05f};
     box.size = {0.1f, 0.2f, 0.1f};
     Stitcher stitcher(model.scene);
-    stitcher.apply(images, {{&pyramid, box, o}});
+    const StackReport report = stitcher.apply(images, {{&pyramid, box, o}});
+    // The box did reach the bottle's front: faces were stamped, and wrote nothing.
+    ASSERT_EQ(report.stitches.size(), 1u);
+    EXPECT_GT(report.stitches[0].faces_facing, 100u);
+    EXPECT_EQ(report.stitches[0].texels_written, 0u);
     EXPECT_EQ(test::max_byte_difference(before, images[static_cast<std::size_t>(ni)]), 0);
 }
 

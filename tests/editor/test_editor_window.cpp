@@ -728,16 +728,19 @@ TEST_F(EditorWindow, undo_from_the_edit_menu_keeps_the_selection_in_the_stack) {
     EXPECT_LT(editor_->selected(), static_cast<int>(n));
 }
 
-TEST_F(EditorWindow, quitting_with_unsaved_changes_asks_first) {
+TEST_F(EditorWindow, quitting_with_nothing_changed_does_not_ask) {
     open_sample();
     editor_->request_quit();
     EXPECT_TRUE(editor_->quit_confirmed());  // nothing changed: no question
 }
 
-TEST_F(EditorWindow, quitting_after_an_edit_shows_the_prompt) {
+// With unsaved changes quitting asks first: the prompt shows and the editor stays; Cancel (Escape)
+// closes it and keeps the work, still unsaved; once saved, quitting no longer asks.
+TEST_F(EditorWindow, quitting_with_unsaved_changes_asks_first) {
     open_sample();
     key(editor::kKeyDelete);  // the last stitch is selected after open
     ASSERT_TRUE(editor_->document().modified());
+    const std::size_t stitches = editor_->document().project().stitches.size();
     editor_->request_quit();
     frame();
     frame();
@@ -745,6 +748,17 @@ TEST_F(EditorWindow, quitting_after_an_edit_shows_the_prompt) {
     ImGuiWindow* prompt = ImGui::FindWindowByName("Unsaved changes");
     ASSERT_NE(prompt, nullptr);
     EXPECT_TRUE(prompt->Active || prompt->WasActive);
+    key(editor::kKeyEscape);
+    frame();
+    frame();
+    EXPECT_FALSE(editor_->quit_confirmed());
+    EXPECT_FALSE(prompt->Active);
+    EXPECT_TRUE(editor_->document().modified());
+    EXPECT_EQ(editor_->document().project().stitches.size(), stitches);
+    test::TempDir tmp;
+    ASSERT_EQ(editor_->document().save(tmp.file("saved.json")), "");
+    editor_->request_quit();
+    EXPECT_TRUE(editor_->quit_confirmed());
 }
 
 TEST_F(EditorWindow, export_writes_what_bake_writes_and_save_round_trips) {

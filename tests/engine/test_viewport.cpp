@@ -9,6 +9,10 @@
 #include <GL/glext.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
 #include "support/image_compare.h"
 #include "support/osmesa_context.h"
 #include "support/scenes.h"
@@ -125,8 +129,16 @@ TEST(engine_viewport, preview_texture_equals_the_stitch_output) {
     ASSERT_NE(bound, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
-    EXPECT_EQ(back,
-              engine::to_display_rgba8(stitched, Rect{0, 0, stitched.width, stitched.height}));
+    // The expectation written here: an 8-bit sRGB RGB texture is uploaded as its own bytes,
+    // alpha 255.
+    ASSERT_EQ(stitched.type, PixelType::U8);
+    ASSERT_EQ(stitched.channels, 3);
+    std::vector<std::uint8_t> want(back.size());
+    for (std::size_t p = 0; p < want.size() / 4; ++p) {
+        for (int c = 0; c < 3; ++c) want[p * 4 + c] = stitched.pixels[p * 3 + c];
+        want[p * 4 + 3] = 255;
+    }
+    EXPECT_TRUE(back == want);
 
     renderer.draw(framed(renderer, 3.14159265f), kWidth, kHeight, engine::ViewSettings{});
     expect_matches_baseline(engine::read_framebuffer(kWidth, kHeight));
@@ -191,6 +203,64 @@ TEST(engine_viewport, normal_maps_bend_the_lighting_as_the_tangent_frame_says) {
     EXPECT_GT(std::abs(expected(right, 1.0f) - expected(right, -1.0f)), 10);
     EXPECT_GT(std::abs(expected(up, 1.0f) - expected(flat, 1.0f)), 10);
     EXPECT_EQ(shade(right, false, true, false), shade(flat, false, false, false));
+}
+
+// The bytes the viewport uploads for 16-bit and float images, against the sRGB formula written
+// here: linear colour is encoded (clamped to [0, 1], rounded), alpha and data are not; grey and
+// grey + alpha expand to RGBA.
+TEST(engine_upload, display_bytes_follow_the_srgb_formula) {
+    const auto srgb = [](double l) {
+        l = std::clamp(l, 0.0, 1.0);
+        const double e = l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+        return static_cast<int>(std::lround(e * 255.0));
+    };
+    const auto unit = [](double v) {
+        return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+    };
+    // Float grey + alpha, linear.
+    const float grey[] = {0.0f, 1.0f, 0.002f, 0.5f, 0.214f, 0.25f, 0.5f, 1.0f, 1.0f, 0.0f, -0.5f, 2.0f};
+    Image f;
+    f.width = 6;
+    f.height = 1;
+    f.channels = 2;
+    f.type = PixelType::F32;
+    f.encoding = Encoding::Linear;
+    f.pixels.resize(sizeof grey);
+    std::memcpy(f.pixels.data(), grey, sizeof grey);
+    for (bool as_data : {false, true}) {
+        const std::vector<std::uint8_t> got = engine::to_display_rgba8(f, Rect{0, 0, 6, 1}, as_data);
+        ASSERT_EQ(got.size(), 24u);
+        for (int p = 0; p < 6; ++p) {
+            const double g = grey[p * 2], a = grey[p * 2 + 1];
+            for (int c = 0; c < 3; ++c)
+                EXPECT_EQ(got[static_cast<std::size_t>(p * 4 + c)], as_data ? unit(g) : srgb(g))
+                    << "pixel " << p << (as_data ? " as data" : "");
+            EXPECT_EQ(got[static_cast<std::size_t>(p * 4 + 3)], unit(a)) << "pixel " << p;
+        }
+    }
+    // 16-bit RGB, linear: encoded; the same values tagged sRGB: kept.
+    const std::uint16_t rgb[] = {0, 32768, 65535, 1000, 20000, 50000};
+    Image u;
+    u.width = 2;
+    u.height = 1;
+    u.channels = 3;
+    u.type = PixelType::U16;
+    u.encoding = Encoding::Linear;
+    u.pixels.resize(sizeof rgb);
+    std::memcpy(u.pixels.data(), rgb, sizeof rgb);
+    for (Encoding e : {Encoding::Linear, Encoding::SRGB}) {
+        u.encoding = e;
+        const std::vector<std::uint8_t> got = engine::to_display_rgba8(u, Rect{0, 0, 2, 1});
+        for (int p = 0; p < 2; ++p) {
+            for (int c = 0; c < 3; ++c) {
+                const double v = rgb[p * 3 + c] / 65535.0;
+                EXPECT_EQ(got[static_cast<std::size_t>(p * 4 + c)],
+                          e == Encoding::Linear ? srgb(v) : unit(v))
+                    << "pixel " << p << " channel " << c;
+            }
+            EXPECT_EQ(got[static_cast<std::size_t>(p * 4 + 3)], 255);
+        }
+    }
 }
 
 TEST(engine_camera, orbit_pan_zoom_and_frame) {

@@ -55,6 +55,21 @@ TEST(gltf_loader, node_transforms_and_skins_put_models_in_scene_space) {
     io::Model m;
     // BoxTextured's node turns Z-up into Y-up: the unit cube stays centred, [-0.5, 0.5]^3.
     ASSERT_EQ(io::load_model(test::asset("BoxTextured/BoxTextured.gltf"), &m), "");
+    {
+        glm::vec3 lo(1e9f), hi(-1e9f);
+        std::size_t n = 0;
+        for (const Primitive& p : m.scene.primitives)
+            for (const glm::vec3& q : p.positions) {
+                lo = glm::min(lo, q);
+                hi = glm::max(hi, q);
+                ++n;
+            }
+        EXPECT_EQ(n, 24u);
+        for (int a = 0; a < 3; ++a) {
+            EXPECT_NEAR(lo[a], -0.5f, 1e-5f) << a;
+            EXPECT_NEAR(hi[a], 0.5f, 1e-5f) << a;
+        }
+    }
     // CesiumMan stands on the ground along +Y, about 1.5 m tall, in its rest pose.
     ASSERT_EQ(io::load_model(test::asset("CesiumMan/glTF/CesiumMan.gltf"), &m), "");
     glm::vec3 lo(1e9f), hi(-1e9f);

@@ -64,6 +64,18 @@ TEST(detail_sampling, float_details_with_nans_prepare_as_zeros) {
         DetailPyramid d;
         ASSERT_EQ(prepare_detail(img, how, &d), "");
         ASSERT_FALSE(d.levels.empty());
+        if (v == DetailValues::Normals) continue;  // renormalised: only "no trouble" there
+        // Level 0 holds the image itself, colour premultiplied by alpha: each NaN component
+        // (alpha included) counts as 0, each other one as 0.5.
+        ASSERT_EQ(d.levels[0].texels.size(), 4u);
+        for (int px = 0; px < 4; ++px) {
+            const auto value = [&](int c) { return (px * 4 + c) % 3 == 0 ? 0.0 : 0.5; };
+            for (int c = 0; c < 4; ++c) {
+                const double want = (c == 3 ? 1.0 : value(3)) * value(c) * 65535.0;
+                EXPECT_NEAR(d.levels[0].texels[static_cast<std::size_t>(px)][c], want, 1.0)
+                    << "pixel " << px << " component " << c;
+            }
+        }
     }
 }
 
