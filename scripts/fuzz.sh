@@ -3,8 +3,8 @@
 #   scripts/fuzz.sh TARGET SECONDS   run fuzz_TARGET for SECONDS, niced, on one core; the corpus
 #                                    it grows lives in build-fuzz/corpus/TARGET (kept between
 #                                    runs), seeded from tests/fuzz/corpus/TARGET
-#   scripts/fuzz.sh TARGET merge     minimise the seeds and that grown corpus into
-#                                    tests/fuzz/corpus/TARGET (libFuzzer -merge=1), to commit
+#   scripts/fuzz.sh TARGET merge     add to tests/fuzz/corpus/TARGET the grown inputs that add
+#                                    coverage to it (libFuzzer -merge=1), to commit
 # TARGET: gltf, project, image_png, image_jpeg, image_tiff, image_exr, image_small.
 # A crash leaves its input in build-fuzz/artifacts/ and exits non-zero. The run's log, with
 # libFuzzer's final stats (executions, coverage), is build-fuzz/fuzz_TARGET.long.log.
@@ -32,13 +32,12 @@ grown=build-fuzz/corpus/$target
 seeds=tests/fuzz/corpus/$target
 mkdir -p "$grown" build-fuzz/artifacts
 if [ "$what" = merge ]; then
-  fresh=$(mktemp -d)
+  # Into the seed folder: the hand-written seeds stay, and of the grown inputs only those that
+  # add coverage to them join (libFuzzer's minimising merge).
+  before=$(ls "$seeds" | wc -l)
   build-fuzz/tests/fuzz/fuzz_$target -merge=1 -timeout=10 -rss_limit_mb=2048 \
-    "$fresh" "$seeds" "$grown" 2>&1 | tail -n 3
-  rm -f "$seeds"/*
-  cp "$fresh"/* "$seeds"/
-  rm -rf "$fresh"
-  echo "$seeds: $(ls "$seeds" | wc -l) inputs"
+    "$seeds" "$grown" 2>&1 | tail -n 1
+  echo "$seeds: $before -> $(ls "$seeds" | wc -l) inputs"
   exit 0
 fi
 log=build-fuzz/fuzz_$target.long.log
