@@ -34,7 +34,8 @@ class EditorWindow : public ::testing::Test {
   protected:
     void SetUp() override {
         ctx_ = std::make_unique<test::OffscreenContext>(kWidth, kHeight);
-        if (!ctx_->ok()) GTEST_SKIP() << ctx_->error();
+        // A context that cannot be made fails the test, never skips it.
+        ASSERT_TRUE(ctx_->ok()) << "no OSMesa GL 3.3 context: " << ctx_->error();
         editor_ = std::make_unique<editor::Editor>();
         ASSERT_EQ(editor_->init(), "");
         ImGuiIO& io = ImGui::GetIO();
@@ -897,16 +898,19 @@ TEST_F(EditorWindow, undo_from_the_edit_menu_keeps_the_selection_in_the_stack) {
     EXPECT_LT(editor_->selected(), static_cast<int>(n));
 }
 
-TEST_F(EditorWindow, quitting_with_unsaved_changes_asks_first) {
+TEST_F(EditorWindow, quitting_with_nothing_changed_does_not_ask) {
     open_sample();
     editor_->request_quit();
     EXPECT_TRUE(editor_->quit_confirmed());  // nothing changed: no question
 }
 
-TEST_F(EditorWindow, quitting_after_an_edit_shows_the_prompt) {
+// With unsaved changes quitting asks first: the prompt shows and the editor stays; Cancel (Escape)
+// closes it and keeps the work, still unsaved; once saved, quitting no longer asks.
+TEST_F(EditorWindow, quitting_with_unsaved_changes_asks_first) {
     open_sample();
     key(editor::kKeyDelete);  // the last stitch is selected after open
     ASSERT_TRUE(editor_->document().modified());
+    const std::size_t stitches = editor_->document().project().stitches.size();
     editor_->request_quit();
     frame();
     frame();
@@ -914,6 +918,17 @@ TEST_F(EditorWindow, quitting_after_an_edit_shows_the_prompt) {
     ImGuiWindow* prompt = ImGui::FindWindowByName("Unsaved changes");
     ASSERT_NE(prompt, nullptr);
     EXPECT_TRUE(prompt->Active || prompt->WasActive);
+    key(editor::kKeyEscape);
+    frame();
+    frame();
+    EXPECT_FALSE(editor_->quit_confirmed());
+    EXPECT_FALSE(prompt->Active);
+    EXPECT_TRUE(editor_->document().modified());
+    EXPECT_EQ(editor_->document().project().stitches.size(), stitches);
+    test::TempDir tmp;
+    ASSERT_EQ(editor_->document().save(tmp.file("saved.json")), "");
+    editor_->request_quit();
+    EXPECT_TRUE(editor_->quit_confirmed());
 }
 
 TEST_F(EditorWindow, export_writes_what_bake_writes_and_save_round_trips) {
