@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libopenimageio-dev openimageio-tools
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libassimp-dev libopenimageio-dev openimageio-tools
   libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libopengl-dev xvfb fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev

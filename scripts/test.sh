@@ -31,7 +31,7 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DTEXSTITCH_FUZZ=ON -DTEXSTITCH_BUILD_TESTS=OFF -DTEXSTITCH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$JOBS"
 mkdir -p build-fuzz/artifacts
-for target in gltf project image; do
+for target in gltf project image assimp; do
   scratch=$(mktemp -d)
   echo "fuzz_$target: ${FUZZ_SECONDS} s"
   log=build-fuzz/fuzz_$target.log

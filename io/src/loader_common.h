@@ -10,6 +10,10 @@ namespace texstitch::io {
 
 std::string load_gltf(const std::string& path, Model* out, const LoadLimits& limits);
 std::string load_obj(const std::string& path, Model* out, const LoadLimits& limits);
+// FBX, Collada, 3DS and the other formats Assimp reads (assimp_loader.cpp).
+std::string load_assimp(const std::string& path, Model* out, const LoadLimits& limits);
+// Whether Assimp has an importer for the file's extension.
+bool assimp_reads(const std::string& path);
 
 // Reads the header of every used image into scene.image_sizes (and image_names). A used image
 // that is missing or unreadable is an error naming it.

@@ -81,7 +81,9 @@ std::string load_model(const std::string& path, Model* out, const LoadLimits& li
     if (!std::filesystem::exists(path, ec)) return path + ": file not found";
     if (ext == ".gltf" || ext == ".glb") return load_gltf(path, out, limits);
     if (ext == ".obj") return load_obj(path, out, limits);
-    return path + ": not a model texstitch reads (use .gltf, .glb or .obj)";
+    if (!ext.empty() && assimp_reads(path)) return load_assimp(path, out, limits);
+    return path + ": not a model texstitch reads (use .gltf, .glb, .obj, .fbx, .dae, .3ds or another "
+                  "format Assimp reads)";
 }
 
 std::string read_model_image(const Model& model, std::size_t index, Image* out,

@@ -42,7 +42,7 @@ std::string lower(std::string s) {
 std::vector<std::string> FileBrowser::extensions(Purpose purpose) {
     switch (purpose) {
         case Purpose::OpenFile:
-            return {".gltf", ".glb", ".obj", ".json"};
+            return {".gltf", ".glb", ".obj", ".fbx", ".dae", ".3ds", ".json"};
         case Purpose::AddImage:
         case Purpose::AddMap:
         case Purpose::ChooseMask:

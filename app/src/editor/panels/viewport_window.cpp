@@ -186,7 +186,7 @@ bool viewport_window(const PanelRect& where, const ViewportInput& in, ViewportSt
     const glm::vec2 mouse(io.MousePos.x - origin.x, io.MousePos.y - origin.y);
     if (!in.doc->loaded()) {
         const char* hint =
-            "Drop a model (.gltf, .glb, .obj) or a project (.json) here,\nor use "
+            "Drop a model (.gltf, .glb, .obj, .fbx, .dae, ...) or a project (.json) here,\nor use "
             "File > Open.";
         const ImVec2 ts = ImGui::CalcTextSize(hint);
         draw->AddText(

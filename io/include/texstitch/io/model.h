@@ -36,7 +36,8 @@ struct LoadLimits {
     int max_image_dimension = 16384;
 };
 
-// Loads a model by its extension (.gltf, .glb or .obj; the content is checked too). Returns ""
+// Loads a model by its extension (.gltf, .glb, .obj, or any format Assimp reads: .fbx, .dae,
+// .3ds, ...; the content is checked too). Returns ""
 // on success or a one-line error; on error *out is left in an unspecified but valid state.
 std::string load_model(const std::string& path, Model* out, const LoadLimits& limits = {});
 
