@@ -8,6 +8,7 @@ add_library(texstitch_io
   src/gltf_loader.cpp
   src/obj_loader.cpp
   src/assimp_loader.cpp
+  src/udim.cpp
   src/project.cpp
   src/gltf_writer.cpp)
 add_library(texstitch::io ALIAS texstitch_io)

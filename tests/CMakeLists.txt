@@ -39,14 +39,14 @@ target_link_libraries(render_view PRIVATE texstitch_cpu_render texstitch::io tex
 
 add_executable(test_io io/test_files.cpp io/test_image_io.cpp io/test_model.cpp
                        io/test_gltf_loader.cpp io/test_obj_loader.cpp io/test_project.cpp
-                       io/test_gltf_writer.cpp io/test_assimp_loader.cpp)
+                       io/test_gltf_writer.cpp io/test_assimp_loader.cpp io/test_udim.cpp)
 target_compile_definitions(test_io PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}"
                                            TEXSTITCH_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 target_link_libraries(test_io PRIVATE texstitch_test_support texstitch::io nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_io PROPERTIES LABELS "io" DISCOVERY_TIMEOUT 60)
 
 add_executable(test_e2e e2e/test_bake.cpp e2e/test_material_bake.cpp e2e/test_round_trip.cpp
-                        e2e/test_formats_bake.cpp)
+                        e2e/test_formats_bake.cpp e2e/test_udim_bake.cpp)
 target_compile_definitions(test_e2e PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}" TEXSTITCH_EXE="$<TARGET_FILE:texstitch>"
                                             TEXSTITCH_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 target_link_libraries(test_e2e PRIVATE texstitch_bake texstitch_cpu_render texstitch_test_support nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
@@ -57,7 +57,7 @@ add_executable(test_cli e2e/test_cli.cpp e2e/test_cli_args.cpp e2e/test_cli_form
 target_compile_definitions(test_cli PRIVATE TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}" TEXSTITCH_EXE="$<TARGET_FILE:texstitch>"
                                             TEXSTITCH_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_cli PRIVATE texstitch_bake nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
+target_link_libraries(test_cli PRIVATE texstitch_bake texstitch_test_support nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
 add_dependencies(test_cli texstitch)
 gtest_discover_tests(test_cli PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 

@@ -99,10 +99,15 @@ json model_info_json(const std::string& path, const io::Model& model) {
     j["images"] = json::array();
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
-        j["images"].push_back({{"name", model.images[i].name},
-                               {"width", s.width},
-                               {"height", s.height},
-                               {"embedded", model.images[i].path.empty()}});
+        json ij = {{"name", model.images[i].name},
+                   {"width", s.width},
+                   {"height", s.height},
+                   {"embedded", model.images[i].path.empty()}};
+        if (model.images[i].udim_tile > 0) {
+            ij["udimSet"] = model.images[i].udim_set;
+            ij["udimTile"] = model.images[i].udim_tile;
+        }
+        j["images"].push_back(ij);
     }
     j["materials"] = json::array();
     for (const Material& m : model.scene.materials) {
@@ -167,8 +172,12 @@ void print_model_info(const std::string& path, const io::Model& model, bool as_j
                 static_cast<double>(hi.y), static_cast<double>(hi.z));
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
-        std::printf("image %zu: %s %dx%d%s\n", i, model.images[i].name.c_str(), s.width, s.height,
-                    model.images[i].path.empty() ? " (embedded)" : "");
+        const io::ModelImage& mi = model.images[i];
+        const std::string tile = mi.udim_tile > 0 ? " (UDIM " + mi.udim_set + " tile " +
+                                                        std::to_string(mi.udim_tile) + ")"
+                                                  : "";
+        std::printf("image %zu: %s %dx%d%s%s\n", i, mi.name.c_str(), s.width, s.height,
+                    mi.path.empty() ? " (embedded)" : "", tile.c_str());
     }
     for (const std::string& w : model.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }

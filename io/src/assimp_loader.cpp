@@ -243,6 +243,8 @@ class AiImages {
             }
             mi.path = found;
             mi.name = unique_name(file_name(found), &taken_);
+            UdimSet set;
+            if (find_udim_set(found, &set)) mark_udim_set(set, &mi);
         }
         mi.used = true;
         images_->push_back(std::move(mi));
@@ -298,7 +300,10 @@ class AiImages {
         if (!named.filename().empty()) tries.push_back(dir_ / named.filename());
         for (const fs::path& p : tries) {
             std::error_code ec;
-            if (fs::is_regular_file(p, ec)) {
+            UdimSet set;
+            if (fs::is_regular_file(p, ec) ||
+                (p.filename().string().find("<UDIM>") != std::string::npos &&
+                 find_udim_set(p.string(), &set))) {
                 *found = p.lexically_normal().string();
                 return {};
             }

@@ -37,6 +37,8 @@ void triangles_from(int mode, const std::vector<std::uint32_t>& raw,
 }
 
 std::string finish_images(const std::string& model_name, Model* model, const LoadLimits& limits) {
+    std::string udim = expand_udim_sets(model_name, model);
+    if (!udim.empty()) return udim;
     Scene& scene = model->scene;
     scene.image_sizes.assign(model->images.size(), ImageSize{});
     scene.image_names.clear();

@@ -31,6 +31,8 @@ class ObjImages {
         mi.path = full;
         mi.name = fs::path(tex).filename().string();
         mi.used = true;
+        UdimSet set;
+        if (find_udim_set(full, &set)) mark_udim_set(set, &mi);
         images_->push_back(mi);
         const int index = static_cast<int>(images_->size()) - 1;
         index_[full] = index;

@@ -11,8 +11,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/scenes.h"
 #include "support/temp_dir.h"
 #include "texstitch/io/files.h"
+#include "texstitch/io/image_io.h"
 
 namespace fs = std::filesystem;
 
@@ -57,6 +59,33 @@ TEST(cli_formats, info_lists_an_fbx_and_its_embedded_texture) {
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("224 triangles"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("sphere_color.png 64x64 (embedded)"), std::string::npos) << r.out;
+}
+
+// A UDIM set: `info` lists each tile as its own image, with the set and the tile number.
+TEST(cli_formats, info_lists_udim_tiles) {
+    test::TempDir src, t;
+    io::ImageFileInfo info;
+    info.format = "png";
+    info.extension = ".png";
+    info.file_type = "uint8";
+    for (int tile : {1001, 1002})
+        ASSERT_EQ(io::write_image_atomic(src.file("skin." + std::to_string(tile) + ".png"),
+                                         test::solid_image(8 * (tile - 1000), 8, 1, 2, 3, 255),
+                                         info),
+                  "");
+    src.write("m.mtl", std::string("newmtl skin\nmap_Kd skin.<UDIM>.png\n"));
+    src.write("m.obj", std::string("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\n"
+                                   "vt 0.1 0.1\nvt 0.9 0.1\nvt 0.9 0.9\nvt 1.1 0.1\nvt 1.9 0.1\n"
+                                   "vt 1.9 0.9\nusemtl skin\nf 1/1 2/2 3/3\nf 2/4 4/5 3/6\n"));
+    Outcome r = run("info '" + src.file("m.obj") + "'", t);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("skin.1001.png 8x8 (UDIM skin.<UDIM>.png tile 1001)"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("skin.1002.png 16x8 (UDIM skin.<UDIM>.png tile 1002)"),
+              std::string::npos)
+        << r.out;
+    r = run("info --json '" + src.file("m.obj") + "'", t);
+    EXPECT_NE(r.out.find("\"udimTile\": 1002"), std::string::npos) << r.out;
 }
 
 TEST(cli_formats, malformed_fbx_and_collada_one_line_exit_3_no_output) {

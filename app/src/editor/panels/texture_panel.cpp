@@ -45,8 +45,13 @@ bool toolbar(const Document& doc, TextureViewState& ui) {
         for (std::size_t i = 0; i < model.images.size(); ++i) {
             if (!model.images[i].used) continue;
             const ImageSize sz = doc.scene().image_sizes[i];
-            const std::string label = model.images[i].name + "  (" + std::to_string(sz.width) +
-                                      " x " + std::to_string(sz.height) + ")";
+            // A UDIM tile is its own image: the list picks the tile.
+            const std::string tile = model.images[i].udim_tile > 0
+                                         ? "  tile " + std::to_string(model.images[i].udim_tile)
+                                         : "";
+            const std::string label = model.images[i].name + tile + "  (" +
+                                      std::to_string(sz.width) + " x " +
+                                      std::to_string(sz.height) + ")";
             if (ImGui::Selectable(label.c_str(), static_cast<int>(i) == ui.image)) {
                 ui.image = static_cast<int>(i);
                 ui.follow = false;

@@ -21,6 +21,12 @@ struct ModelImage {
     std::string mime_type;  // "image/png", "image/jpeg", ... (embedded images)
     std::vector<std::uint8_t> embedded;  // encoded bytes of an embedded image
     bool used = false;                   // some material channel samples it
+    // UDIM (docs/formats.md): a texture named with <UDIM>, or skin.1001.png with sibling tiles,
+    // is a tile set; each tile is an image of its own, `name` its file ("skin.1002.png"),
+    // udim_tile its number (1001 + u + 10 v) and udim_set the set's name ("skin.<UDIM>.png").
+    // 0 and "" for an image that is no tile.
+    int udim_tile = 0;
+    std::string udim_set;
 };
 
 struct Model {
