@@ -88,10 +88,15 @@ json model_info_json(const std::string& path, const io::Model& model) {
     j["images"] = json::array();
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
-        j["images"].push_back({{"name", model.images[i].name},
-                               {"width", s.width},
-                               {"height", s.height},
-                               {"embedded", model.images[i].path.empty()}});
+        json ij = {{"name", model.images[i].name},
+                   {"width", s.width},
+                   {"height", s.height},
+                   {"embedded", model.images[i].path.empty()}};
+        if (model.images[i].udim_tile > 0) {
+            ij["udimSet"] = model.images[i].udim_set;
+            ij["udimTile"] = model.images[i].udim_tile;
+        }
+        j["images"].push_back(ij);
     }
     j["materials"] = json::array();
     for (const Material& m : model.scene.materials) {
@@ -179,9 +184,13 @@ void print_model_info(const std::string& path, const io::Model& model, bool as_j
                 static_cast<double>(hi.y), static_cast<double>(hi.z));
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const ImageSize s = model.scene.image_sizes[i];
-        print_line(stdout, "image " + std::to_string(i) + ": " + model.images[i].name + " " +
+        const io::ModelImage& mi = model.images[i];
+        const std::string tile = mi.udim_tile > 0 ? " (UDIM " + mi.udim_set + " tile " +
+                                                        std::to_string(mi.udim_tile) + ")"
+                                                  : "";
+        print_line(stdout, "image " + std::to_string(i) + ": " + mi.name + " " +
                                std::to_string(s.width) + "x" + std::to_string(s.height) +
-                               (model.images[i].path.empty() ? " (embedded)" : ""));
+                               (mi.path.empty() ? " (embedded)" : "") + tile);
     }
     for (const std::string& w : model.warnings) print_line(stderr, "warning: " + w);
 }

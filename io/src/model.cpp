@@ -37,6 +37,8 @@ void triangles_from(int mode, const std::vector<std::uint32_t>& raw,
 }
 
 std::string finish_images(const std::string& model_name, Model* model, const LoadLimits& limits) {
+    std::string udim = expand_udim_sets(model_name, model);
+    if (!udim.empty()) return udim;
     Scene& scene = model->scene;
     scene.image_sizes.assign(model->images.size(), ImageSize{});
     scene.image_names.clear();
@@ -81,7 +83,9 @@ std::string load_model(const std::string& path, Model* out, const LoadLimits& li
     if (!std::filesystem::exists(path, ec)) return path + ": file not found";
     if (ext == ".gltf" || ext == ".glb") return load_gltf(path, out, limits);
     if (ext == ".obj") return load_obj(path, out, limits);
-    return path + ": not a model texstitch reads (use .gltf, .glb or .obj)";
+    if (!ext.empty() && assimp_reads(path)) return load_assimp(path, out, limits);
+    return path + ": not a model texstitch reads (use .gltf, .glb, .obj, .fbx, .dae, .3ds or another "
+                  "format Assimp reads)";
 }
 
 std::string read_model_image(const Model& model, std::size_t index, Image* out,

@@ -21,6 +21,12 @@ struct ModelImage {
     std::string mime_type;  // "image/png", "image/jpeg", ... (embedded images)
     std::vector<std::uint8_t> embedded;  // encoded bytes of an embedded image
     bool used = false;                   // some material channel samples it
+    // UDIM (docs/formats.md): a texture named with <UDIM>, or skin.1001.png with sibling tiles,
+    // is a tile set; each tile is an image of its own, `name` its file ("skin.1002.png"),
+    // udim_tile its number (1001 + u + 10 v) and udim_set the set's name ("skin.<UDIM>.png").
+    // 0 and "" for an image that is no tile.
+    int udim_tile = 0;
+    std::string udim_set;
 };
 
 struct Model {
@@ -36,7 +42,8 @@ struct LoadLimits {
     int max_image_dimension = 16384;
 };
 
-// Loads a model by its extension (.gltf, .glb or .obj; the content is checked too). Returns ""
+// Loads a model by its extension (.gltf, .glb, .obj, or any format Assimp reads: .fbx, .dae,
+// .3ds, ...; the content is checked too). Returns ""
 // on success or a one-line error; on error *out is left in an unspecified but valid state.
 std::string load_model(const std::string& path, Model* out, const LoadLimits& limits = {});
 
