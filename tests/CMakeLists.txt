@@ -94,6 +94,6 @@ endif()
 
 add_executable(test_editor editor/test_placement.cpp editor/test_document.cpp)
 target_compile_definitions(test_editor PRIVATE TEXSTITCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TEXSTITCH_ASSETS_DIR="${TEXSTITCH_ASSETS_DIR}")
-target_link_libraries(test_editor PRIVATE texstitch_editor_core texstitch_test_support GTest::gtest_main texstitch_warnings)
+target_link_libraries(test_editor PRIVATE texstitch_editor_core texstitch_test_support nlohmann_json::nlohmann_json GTest::gtest_main texstitch_warnings)
 gtest_discover_tests(test_editor PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60
                      ENVIRONMENT "XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/state")

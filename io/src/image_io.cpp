@@ -179,8 +179,8 @@ std::string read_image(const std::vector<std::uint8_t>& bytes, const std::string
     return decode(hint_name, &proxy, out, info, limits);
 }
 
-std::string write_image_atomic(const std::string& path, const Image& image,
-                               const ImageFileInfo& like) {
+std::string encode_image(const std::string& path, const Image& image, const ImageFileInfo& like,
+                         std::vector<std::uint8_t>* bytes) {
     const std::string problem = validate_image(image);
     if (!problem.empty()) return path + ": " + problem;
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
@@ -200,28 +200,44 @@ std::string write_image_atomic(const std::string& path, const Image& image,
         spec.alpha_channel = image.channels - 1;
         spec.attribute("oiio:UnassociatedAlpha", 1);
     }
-    const std::string tmp = temp_path_beside(path);
-    if (!out->open(tmp, spec)) {
-        std::remove(tmp.c_str());
-        return oiio_error(path, "cannot create the file", out->geterror());
-    }
+    // Encoded in memory: the file itself is written by write_file_atomic, the one write path.
+    // TIFF is the exception: OpenImageIO 2.4's TIFF writer loses the main directory when it
+    // writes an EXIF one (an sRGB TIFF has one) into a memory proxy, so a TIFF is encoded into a
+    // scratch file of our own temporary name beside `path`, read back and removed (so is any
+    // format whose writer cannot write to memory).
     const OIIO::TypeDesc mem = image.type == PixelType::U8    ? OIIO::TypeDesc::UINT8
                                : image.type == PixelType::U16 ? OIIO::TypeDesc::UINT16
                                                               : OIIO::TypeDesc::FLOAT;
+    const bool via_file = std::string(out->format_name()) == "tiff" || !out->supports("ioproxy");
+    std::vector<unsigned char> buffer;
+    OIIO::Filesystem::IOVecOutput proxy(buffer);
+    OIIO::Filesystem::IOProxy* proxy_ptr = &proxy;
+    const std::string scratch = via_file ? temp_path_beside(path) : path;
+    if (!via_file) spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
+    const auto fail = [&](const std::string& detail) {
+        if (via_file) std::remove(scratch.c_str());
+        return oiio_error(path, "cannot encode the image", detail);
+    };
+    if (!out->open(scratch, spec)) return fail(out->geterror());
     const bool ok = out->write_image(mem, image.pixels.data());
     const std::string werr = ok ? std::string() : out->geterror();
     const bool closed = out->close();
-    if (!ok || !closed) {
-        std::remove(tmp.c_str());
-        return oiio_error(path, "write failed", werr.empty() ? out->geterror() : werr);
+    if (!ok || !closed) return fail(werr.empty() ? out->geterror() : werr);
+    if (via_file) {
+        const std::string err = read_file(scratch, bytes);
+        std::remove(scratch.c_str());
+        return err.empty() ? std::string() : path + ": cannot encode the image (" + err + ")";
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::remove(tmp.c_str());
-        return path + ": cannot move the finished file into place (" + ec.message() + ")";
-    }
+    bytes->assign(buffer.begin(), buffer.end());
     return {};
+}
+
+std::string write_image_atomic(const std::string& path, const Image& image,
+                               const ImageFileInfo& like) {
+    std::vector<std::uint8_t> bytes;
+    const std::string err = encode_image(path, image, like, &bytes);
+    if (!err.empty()) return err;
+    return write_file_atomic(path, bytes);
 }
 
 }  // namespace texstitch::io

@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include <thread>
 
 #include "support/temp_dir.h"
+#include "support/write_faults.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
 
@@ -26,12 +29,14 @@ struct Result {
     std::string out, err;
 };
 
-Result run(const std::string& args, const test::TempDir& scratch) {
+// `env`: "NAME=value " assignments put before the command.
+Result run(const std::string& args, const test::TempDir& scratch, const std::string& env = "") {
     const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
-    const std::string cmd =
-        std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+    const std::string cmd = env + std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" +
+                            err + " </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;
+    // A child killed by a signal: the shell reports 128 + the signal.
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::ifstream o(out), e(err);
     std::stringstream so, se;
@@ -356,19 +361,23 @@ TEST(cli, each_bad_input_names_its_file_exits_3_and_writes_nothing) {
 }
 
 // An interrupted write leaves the previous file intact: bakes into a folder that already holds
-// an older result are killed (SIGKILL, no chance to clean up) at seven moments spread over the
-// bake, from before the first write to after the last, and an eighth runs to the end. Afterwards
-// each texture under its final name is either the old one or the complete new one, byte for byte,
-// never a mix or a truncated file.
+// an older result are killed (SIGKILL, no chance to clean up) at moments spread over the bake,
+// from before the first write to after the last, and one runs to the end. Afterwards each
+// texture under its final name is either the old one or the complete new one, byte for byte,
+// never a mix or a truncated file. Writes are slowed (TEXSTITCH_TEST_WRITE_FAULT=none,slow:MS:
+// a pause after each 64 KiB) so that the texture's write spans a good part of the bake, and
+// kills continue (bounded) until at least one has landed during the write: a hidden temporary
+// beside the texture shows it did.
 TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     test::TempDir t;
     const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
-    const std::string args = "bake --model " + q(bottle) + " --detail " +
-                             q(test::asset("details/tattoo_rose.png")) +
+    const std::string rose = test::asset("details/tattoo_rose.png");
+    const std::string slow = "none,slow:25";
+    const std::string args = "bake --model " + q(bottle) + " --detail " + q(rose) +
                              " --center 0,0,0.06 --size 0.08,0.08,0.05 -o ";  // as below
-    // The new result, and how long a bake takes.
+    // The new result, and how long a (slowed) bake takes.
     const auto start = std::chrono::steady_clock::now();
-    Result r = run(args + q(t.file("new")), t);
+    Result r = run(args + q(t.file("new")), t, "TEXSTITCH_TEST_WRITE_FAULT=" + slow + " ");
     ASSERT_EQ(r.code, 0) << r.err;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -378,7 +387,8 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     ASSERT_EQ(io::read_file(test::asset("WaterBottle/glTF/" + name), &old), "");
     ASSERT_NE(fresh, old);
     int saw_old = 0, saw_new = 0, mid_write = 0;
-    for (int k = 0; k < 8; ++k) {
+    const int planned = 8, most = 20;
+    for (int k = 0; k < most && (k < planned || mid_write == 0); ++k) {
         const std::string dir = t.file("out" + std::to_string(k));
         std::filesystem::create_directories(dir);
         t.write("out" + std::to_string(k) + "/" + name, old);
@@ -387,21 +397,25 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
         if (pid == 0) {
             const std::string out = dir;
             if (!std::freopen("/dev/null", "w", stderr)) _exit(126);
+            setenv("TEXSTITCH_TEST_WRITE_FAULT", slow.c_str(), 1);
             execl(TEXSTITCH_EXE, TEXSTITCH_EXE, "bake", "--model", bottle.c_str(), "--detail",
-                  test::asset("details/tattoo_rose.png").c_str(), "--center", "0,0,0.06", "--size",
-                  "0.08,0.08,0.05", "-o", out.c_str(), static_cast<char*>(nullptr));
+                  rose.c_str(), "--center", "0,0,0.06", "--size", "0.08,0.08,0.05", "-o",
+                  out.c_str(), static_cast<char*>(nullptr));
             _exit(127);
         }
-        // From 10 % to 115 % of a bake's time; the last one runs to the end (a loaded machine
-        // may stretch a bake past every kill).
-        const double at = seconds * (0.1 + 1.05 * k / 6.0);
-        if (k < 7) {
+        // The planned ones from 10 % to 115 % of a bake's time, the eighth runs to the end (a
+        // loaded machine may stretch a bake past every kill); more, if none landed mid-write,
+        // spread over the second half of the bake, where the write is.
+        const bool to_end = k == planned - 1;
+        const double at = k < planned ? seconds * (0.1 + 1.05 * k / 6.0)
+                                      : seconds * (0.5 + 0.5 * ((k - planned) % 6) / 6.0);
+        if (!to_end) {
             std::this_thread::sleep_for(std::chrono::duration<double>(at));
             kill(pid, SIGKILL);
         }
         int status = 0;
         waitpid(pid, &status, 0);
-        if (k == 7) {
+        if (to_end) {
             EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
         }
         std::vector<std::uint8_t> now;
@@ -414,16 +428,110 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
         for (const auto& e : std::filesystem::directory_iterator(dir)) {
             const std::string f = e.path().filename().string();
             if (f != name) {
-                EXPECT_EQ(f.rfind(".WaterBottle_baseColor.tmp-", 0), 0u) << f;
+                EXPECT_TRUE(io::is_temp_name_for(dir + "/" + name, f)) << f;
             }
             mid_write += f != name;
         }
     }
     // The first kill, a tenth into the bake, comes before any write; the bake left to finish
-    // writes the new file.
+    // writes the new file; at least one kill landed during the write.
     EXPECT_GT(saw_old, 0);
     EXPECT_GT(saw_new, 0);
+    EXPECT_GE(mid_write, 1) << "no kill landed during a write";
     RecordProperty("killed_mid_write", mid_write);
+}
+
+// The write layer's fault hook reaches the real executable (TEXSTITCH_TEST_WRITE_FAULT), and a
+// bake that fails or dies mid-write leaves every file old or new: a .gltf copy of BoxTextured
+// with one more, untouched image writes four files (the stitched texture, the carried image and
+// buffer, the JSON), into a folder holding older files under those names. The whole sweep, every
+// fault at every write of every writer, runs in-process in RoundTrip (test_round_trip.cpp);
+// here: a failed rename at the second write (exit 1, one line naming the file, no temporary),
+// a death after 100 bytes of the third (only a hidden temporary of ours left), and the next
+// bake, once that temporary is old, removing it.
+TEST(cli, a_bake_failing_or_dying_mid_write_leaves_old_or_new_files) {
+    test::TempDir t;
+    namespace fs = std::filesystem;
+    fs::create_directories(t.file("src"));
+    for (const char* f : {"BoxTextured0.bin", "CesiumLogoFlat.png"})
+        fs::copy_file(test::asset(std::string("BoxTextured/") + f), t.file(std::string("src/") + f));
+    fs::copy_file(test::asset("details/orientation_F.png"), t.file("src/extra.png"));
+    {
+        std::ifstream in(test::asset("BoxTextured/BoxTextured.gltf"));
+        nlohmann::json d = nlohmann::json::parse(in);
+        d["images"].push_back({{"uri", "extra.png"}});
+        t.write("src/BoxTextured.gltf", d.dump(2));
+    }
+    const std::string out = t.file("out");
+    const std::string args = "bake --model " + q(t.file("src/BoxTextured.gltf")) + " --detail " +
+                             q(test::asset("details/orientation_F.png")) +
+                             " --center 0,0,0 --size 2,2,2 -o " + q(out) + " --gltf " +
+                             q(out + "/copy.gltf");
+    Result r = run(args, t);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // In the order the bake writes them.
+    const std::vector<std::string> names = {"CesiumLogoFlat.png", "extra.png", "BoxTextured0.bin",
+                                            "copy.gltf"};
+    std::map<std::string, std::vector<std::uint8_t>> fresh, old;
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+        (void)e;
+        ++files;
+    }
+    ASSERT_EQ(files, names.size());
+    for (const std::string& n : names) {
+        ASSERT_EQ(io::read_file(out + "/" + n, &fresh[n]), "") << n;
+        const std::string o = "an older " + n;
+        old[n].assign(o.begin(), o.end());
+    }
+    const auto put_old = [&] {
+        fs::remove_all(out);
+        fs::create_directories(out);
+        for (const std::string& n : names) t.write("out/" + n, old[n]);
+    };
+    // How many of the files are new; each is old or new.
+    const auto check = [&](std::size_t expect_new, const std::string& what) {
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            std::vector<std::uint8_t> now;
+            EXPECT_EQ(io::read_file(out + "/" + names[i], &now), "") << what;
+            EXPECT_EQ(now, i < expect_new ? fresh[names[i]] : old[names[i]])
+                << what << ": " << names[i];
+        }
+    };
+    const auto temps = [&] {
+        std::vector<std::string> found;
+        for (const auto& e : fs::directory_iterator(out)) {
+            const std::string n = e.path().filename().string();
+            if (std::find(names.begin(), names.end(), n) == names.end())
+                found.push_back(e.path().string());
+        }
+        return found;
+    };
+
+    put_old();
+    r = run(args, t, "TEXSTITCH_TEST_WRITE_FAULT=fail-before-rename,skip:1 ");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("extra.png: cannot move the finished file into place (injected fault)"),
+              std::string::npos)
+        << r.err;
+    check(1, "failed rename of the second file");
+    EXPECT_TRUE(temps().empty());
+
+    put_old();
+    r = run(args, t, "TEXSTITCH_TEST_WRITE_FAULT=abort-after:100,skip:2 ");
+    EXPECT_EQ(r.code, 128 + SIGKILL) << r.err;  // as the shell reports a killed child
+    check(2, "died writing the third file");
+    const std::vector<std::string> left = temps();
+    ASSERT_EQ(left.size(), 1u);
+    EXPECT_TRUE(io::is_temp_name_for(out + "/BoxTextured0.bin", fs::path(left[0]).filename().string()))
+        << left[0];
+    EXPECT_EQ(fs::file_size(left[0]), 100u);
+    test::age_files(left);
+    r = run(args, t);
+    EXPECT_EQ(r.code, 0) << r.err;
+    check(names.size(), "the next bake");
+    EXPECT_TRUE(temps().empty()) << "the stale temporary stayed";
 }
 
 }  // namespace

@@ -10,10 +10,12 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "bake.h"
 #include "support/scenes.h"
 #include "support/temp_dir.h"
+#include "support/write_faults.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
 #include "texstitch/io/model.h"
@@ -233,6 +235,79 @@ TEST(round_trip, refuses_an_obj_a_bad_name_and_the_source_folder) {
               std::string::npos);
     EXPECT_EQ(code, app::kExitUsage);
     EXPECT_FALSE(fs::exists(options.gltf_out));
+}
+
+// Every writer of a bake under every fault the write layer injects (failing after 0 or 100 bytes,
+// before the fsync, before the rename; dying at each of those points, in a forked child), at the
+// first, second, ... write until a bake runs clean: into a folder holding older files under every
+// name the bake writes, each is afterwards its old bytes or its complete new ones, a failed write
+// leaves no temporary, and the next bake removes a dying one's once it is old. The writers: the
+// stitched texture, an untouched image and a buffer carried into the copy, the copy's JSON (a
+// .gltf copy of a .gltf), the same into a .glb, and the GLB with the texture appended (a .glb
+// copy of a .glb). The number of writes each bake makes is counted by hand.
+TEST(round_trip, every_writer_leaves_old_or_new_files_under_every_fault) {
+    test::TempDir t;
+    // BoxTextured with one more image, referenced by nothing but the images array: it is carried.
+    fs::create_directories(t.file("src"));
+    for (const char* f : {"BoxTextured0.bin", "CesiumLogoFlat.png"})
+        fs::copy_file(test::asset(std::string("BoxTextured/") + f), t.file(std::string("src/") + f));
+    fs::copy_file(test::asset("details/orientation_F.png"), t.file("src/extra.png"));
+    {
+        std::ifstream in(test::asset("BoxTextured/BoxTextured.gltf"));
+        json d = json::parse(in);
+        d["images"].push_back({{"uri", "extra.png"}});
+        t.write("src/BoxTextured.gltf", d.dump(2));
+    }
+    fs::copy_file(test::asset("details/orientation_F.png"), t.file("F.png"));
+    struct Case {
+        std::string model, copy;
+        std::vector<std::string> names;  // what the bake writes, by hand
+    };
+    const Case cases[] = {
+        {t.file("src/BoxTextured.gltf"), "copy.gltf",
+         {"CesiumLogoFlat.png", "extra.png", "BoxTextured0.bin", "copy.gltf"}},
+        {t.file("src/BoxTextured.gltf"), "copy.glb",
+         {"CesiumLogoFlat.png", "extra.png", "BoxTextured0.bin", "copy.glb"}},
+        {test::asset("Duck/Duck.glb"), "copy.glb", {"Duck_image0.png", "copy.glb"}},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.model + " -> " + c.copy);
+        const std::string out = t.file("out");
+        io::Project project;
+        project.directory = t.path();
+        project.model = c.model;
+        io::ProjectStitch s;
+        s.name = "F";
+        s.detail = "F.png";
+        s.box.center = glm::vec3(0.0f);
+        s.box.size = glm::vec3(2.0f);
+        project.stitches.push_back(s);
+        app::BakeOptions options;
+        options.out_dir = out;
+        options.gltf_out = out + "/" + c.copy;
+        options.threads = 1;
+        std::vector<std::string> dests;
+        for (const std::string& n : c.names) dests.push_back(out + "/" + n);
+        const test::SweepResult r = test::sweep_write_faults(
+            out, dests,
+            [&] {
+                fs::remove_all(out);
+                fs::create_directories(out);
+                for (const std::string& n : c.names) t.write("out/" + n, "an older " + n);
+            },
+            [&] {
+                app::BakeResult result;
+                app::ExitCode code;
+                return app::bake(project, options, &result, &code);
+            });
+        EXPECT_EQ(r.writes, static_cast<int>(c.names.size()));
+        std::size_t files = 0;
+        for (const auto& e : fs::directory_iterator(out)) {
+            (void)e;
+            ++files;
+        }
+        EXPECT_EQ(files, c.names.size()) << "a bake wrote more than the files counted";
+    }
 }
 
 }  // namespace

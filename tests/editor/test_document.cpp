@@ -3,6 +3,8 @@
 // padding in the incremental re-stitch).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -12,6 +14,7 @@
 
 #include "editor/document.h"
 #include "support/temp_dir.h"
+#include "support/write_faults.h"
 #include "texstitch/io/project.h"
 
 namespace texstitch {
@@ -227,6 +230,43 @@ TEST(document, autosave_survives_a_crash_and_saving_clears_it) {
     other.write(std::filesystem::path(again.recovery_file()).filename().string(),
                 std::string("{ not json"));
     EXPECT_FALSE(editor::Document::find_recovery(other.path(), project_file, &found, nullptr));
+}
+
+// The recovery file under every injected fault, dying ones included: it is the previous autosave
+// or the complete new one (compared without its "written" minute), never a mix, and no
+// temporary outlives the next autosave.
+TEST(document, every_fault_leaves_the_previous_autosave_or_the_new_one) {
+    test::TempDir state;
+    editor::Document doc;
+    doc.set_recovery_dir(state.path());
+    std::vector<std::string> warnings;
+    ASSERT_EQ(doc.open(kSample + "/tattoo.json", &warnings), "");
+    io::Project p = doc.project();
+    p.stitches[0].name = "before";
+    doc.edit(io::Project(p), true);
+    ASSERT_EQ(doc.autosave(), "");
+    const std::string path = doc.recovery_file();
+    std::vector<std::uint8_t> old_bytes;
+    ASSERT_EQ(io::read_file(path, &old_bytes), "");
+    p.stitches[0].name = "after";
+    doc.edit(io::Project(p), true);
+    const auto without_time = [](const std::vector<std::uint8_t>& b) {
+        nlohmann::json j = nlohmann::json::parse(b.begin(), b.end(), nullptr, false);
+        if (j.is_discarded() || !j.is_object()) return b;  // a torn file stays as it is
+        j.erase("written");
+        const std::string t = j.dump();
+        return std::vector<std::uint8_t>(t.begin(), t.end());
+    };
+    const test::SweepResult r = test::sweep_write_faults(
+        state.path(), {path},
+        [&] {
+            // The document forgets its last autosave (so the next one writes), and the previous
+            // recovery file is put back.
+            doc.discard_recovery();
+            state.write(std::filesystem::path(path).filename().string(), old_bytes);
+        },
+        [&] { return doc.autosave(); }, true, without_time);
+    EXPECT_EQ(r.writes, 1);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "support/scenes.h"
 #include "support/temp_dir.h"
+#include "support/write_faults.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
 
@@ -148,6 +149,55 @@ TEST(image_io, a_failed_write_leaves_the_previous_file_intact) {
     // A folder that does not exist: an error, and nothing appears.
     EXPECT_NE(io::write_image_atomic(dir.file("no/such/dir/x.png"), first, like), "");
     EXPECT_EQ(dir.files().size(), 1u);
+}
+
+// Colour-space tags survive a write in every format; an sRGB TIFF (which carries an EXIF
+// directory) once came back unreadable when TIFFs were encoded in memory.
+TEST(image_io, colour_space_tags_survive_a_write_in_every_format) {
+    test::TempDir dir;
+    for (const char* ext : {".png", ".jpg", ".tga", ".tif"}) {
+        const std::string path = dir.file(std::string("srgb") + ext);
+        io::ImageFileInfo like;
+        like.file_type = "uint8";
+        like.colour_space = "sRGB";
+        like.format = std::string(ext) == ".jpg" ? "jpeg" : "";
+        ASSERT_EQ(io::write_image_atomic(path, make(3, PixelType::U8), like), "") << ext;
+        Image back;
+        io::ImageFileInfo info;
+        ASSERT_EQ(io::read_image(path, &back, &info), "") << ext;
+        // TGA has no tag for it; read back as sRGB all the same, as any untagged 8-bit file.
+        if (std::string(ext) != ".tga") EXPECT_EQ(info.colour_space, "sRGB") << ext;
+        EXPECT_EQ(back.encoding, Encoding::SRGB) << ext;
+        if (std::string(ext) != ".jpg") EXPECT_EQ(back.pixels, make(3, PixelType::U8).pixels) << ext;
+    }
+    EXPECT_EQ(dir.files().size(), 4u) << "a scratch file was left";
+}
+
+// The texture writer under every injected fault, in every format texstitch writes: the texture is
+// its old file or the complete new one, and a failed write leaves no temporary. PNG also dies
+// mid-write in a forked child (the others' encoders may use a thread pool a child lacks).
+TEST(image_io, every_fault_leaves_the_old_texture_or_the_new_one) {
+    const FormatCase cases[] = {
+        {".png", "uint8", PixelType::U8, true},   {".png", "uint16", PixelType::U16, true},
+        {".tga", "uint8", PixelType::U8, true},   {".tif", "uint16", PixelType::U16, true},
+        {".exr", "half", PixelType::F32, true},   {".jpg", "uint8", PixelType::U8, false},
+    };
+    for (const FormatCase& c : cases) {
+        test::TempDir dir;
+        const std::string path = dir.file(std::string("tex") + c.ext);
+        io::ImageFileInfo like;
+        like.file_type = c.file_type;
+        like.format = std::string(c.ext) == ".jpg" ? "jpeg" : "";
+        Image old_image = make(3, c.type), new_image = make(3, c.type);
+        for (auto& b : old_image.pixels) b = static_cast<std::uint8_t>(b ^ 0x40);
+        std::vector<std::uint8_t> old_bytes;
+        ASSERT_EQ(io::encode_image(path, old_image, like, &old_bytes), "");
+        const test::SweepResult r = test::sweep_write_faults(
+            dir.path(), {path}, [&] { dir.write(io::file_name(path), old_bytes); },
+            [&] { return io::write_image_atomic(path, new_image, like); },
+            std::string(c.ext) == ".png");
+        EXPECT_EQ(r.writes, 1) << c.ext;
+    }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "support/temp_dir.h"
+#include "support/write_faults.h"
 #include "texstitch/io/project.h"
 
 namespace texstitch {
@@ -192,6 +193,23 @@ TEST(project, unknown_fields_are_kept_out_but_warned_about) {
         "");
     ASSERT_EQ(warnings.size(), 2u);
     EXPECT_NE(warnings[0].find("stitches[0].sparkle"), std::string::npos) << warnings[0];
+}
+
+// Saving a project under every injected fault, dying ones included: the project file is the
+// previous save or the complete new one, never a mix, and no temporary outlives the next save.
+TEST(project, every_fault_leaves_the_previous_save_or_the_new_one) {
+    io::Project p;
+    ASSERT_EQ(io::parse_project(kContractExample, "a.json", "/x", &p, nullptr), "");
+    io::Project older = p;
+    older.stitches[0].name = "the previous save";
+    for (int i = 0; i < 200; ++i) p.stitches.push_back(p.stitches[0]);  // past one 64 KiB chunk
+    test::TempDir dir;
+    const std::string path = dir.file("shot.json");
+    const std::string old_text = io::project_to_json(older);
+    const test::SweepResult r = test::sweep_write_faults(
+        dir.path(), {path}, [&] { dir.write("shot.json", old_text); },
+        [&] { return io::save_project(path, p); });
+    EXPECT_EQ(r.writes, 1);
 }
 
 }  // namespace

@@ -37,9 +37,13 @@ std::string read_image(const std::string& path, Image* out, ImageFileInfo* info,
 std::string read_image(const std::vector<std::uint8_t>& bytes, const std::string& hint_name,
                        Image* out, ImageFileInfo* info, const ImageLimits& limits = {});
 
-// Writes `image` to `path` like `like` (format from path's extension, pixel type, colour space).
-// Writes a temporary file beside `path` and renames it into place: `path` is never left partial,
-// and a previous file there stays intact if anything fails.
+// Encodes `image` in memory as `path` would hold it, like `like` (format from path's extension,
+// pixel type, colour space). Writes nothing.
+std::string encode_image(const std::string& path, const Image& image, const ImageFileInfo& like,
+                         std::vector<std::uint8_t>* bytes);
+
+// Writes `image` to `path` like `like`: encode_image, then write_file_atomic (files.h), so `path`
+// is never left partial, and a previous file there stays intact if anything fails.
 std::string write_image_atomic(const std::string& path, const Image& image,
                                const ImageFileInfo& like);
 
