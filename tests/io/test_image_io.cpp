@@ -166,9 +166,13 @@ TEST(image_io, colour_space_tags_survive_a_write_in_every_format) {
         io::ImageFileInfo info;
         ASSERT_EQ(io::read_image(path, &back, &info), "") << ext;
         // TGA has no tag for it; read back as sRGB all the same, as any untagged 8-bit file.
-        if (std::string(ext) != ".tga") EXPECT_EQ(info.colour_space, "sRGB") << ext;
+        if (std::string(ext) != ".tga") {
+            EXPECT_EQ(info.colour_space, "sRGB") << ext;
+        }
         EXPECT_EQ(back.encoding, Encoding::SRGB) << ext;
-        if (std::string(ext) != ".jpg") EXPECT_EQ(back.pixels, make(3, PixelType::U8).pixels) << ext;
+        if (std::string(ext) != ".jpg") {
+            EXPECT_EQ(back.pixels, make(3, PixelType::U8).pixels) << ext;
+        }
     }
     EXPECT_EQ(dir.files().size(), 4u) << "a scratch file was left";
 }

@@ -110,7 +110,9 @@ inline SweepResult sweep_write_faults(const std::string& dir, const std::vector<
                 const std::string err = write();
                 fired = io::write_faults_fired() > 0;
                 io::set_write_fault({});
-                if (fired) EXPECT_NE(err, "") << what;
+                if (fired) {
+                    EXPECT_NE(err, "") << what;
+                }
                 EXPECT_TRUE(hidden_temps(dir).empty()) << what << ": a failed write left a temporary";
             } else {
                 const pid_t pid = fork();
@@ -121,7 +123,9 @@ inline SweepResult sweep_write_faults(const std::string& dir, const std::vector<
                 int status = 0;
                 waitpid(pid, &status, 0);
                 fired = WIFSIGNALED(status);
-                if (!fired) EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << what;
+                if (!fired) {
+                    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << what;
+                }
             }
             expect_old_or_new(old_files, new_files, what, normalize);
             if (!fired) {
