@@ -361,13 +361,15 @@ TEST(cli, each_bad_input_names_its_file_exits_3_and_writes_nothing) {
 }
 
 // An interrupted write leaves the previous file intact: bakes into a folder that already holds
-// an older result are killed (SIGKILL, no chance to clean up) at moments spread over the bake,
-// from before the first write to after the last, and one runs to the end. Afterwards each
-// texture under its final name is either the old one or the complete new one, byte for byte,
-// never a mix or a truncated file. Writes are slowed (TEXSTITCH_TEST_WRITE_FAULT=none,slow:MS:
-// a pause after each 64 KiB) so that the texture's write spans a good part of the bake, and
-// kills continue (bounded) until at least one has landed during the write: a hidden temporary
-// beside the texture shows it did.
+// an older result are killed (SIGKILL, no chance to clean up), and one runs to the end.
+// Afterwards each texture under its final name is either the old one or the complete new one,
+// byte for byte, never a mix or a truncated file. Writes are slowed
+// (TEXSTITCH_TEST_WRITE_FAULT=none,slow:25: a pause after each 64 KiB, so the texture's write
+// lasts about a second) and the kills come two ways: at moments spread over the bake's measured
+// time, and, so that kills land during the write however loaded the machine is, 0, 150 and 400 ms
+// after the texture's hidden temporary appears (the test polls the folder for it). At least one
+// kill must have landed during the write: a hidden temporary beside the texture afterwards shows
+// it did.
 TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     test::TempDir t;
     const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
@@ -386,9 +388,17 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     ASSERT_EQ(io::read_file(t.file("new/" + name), &fresh), "");
     ASSERT_EQ(io::read_file(test::asset("WaterBottle/glTF/" + name), &old), "");
     ASSERT_NE(fresh, old);
+    // Timed kills at 10 %, 55 % and 100 % of a bake; one to the end; three after the temporary
+    // appears.
+    struct Kill {
+        double at = -1;          // seconds after the start, or
+        double after_temp = -1;  // seconds after the temporary appears
+    };
+    const std::vector<Kill> kills = {{0.1 * seconds, -1}, {0.55 * seconds, -1}, {seconds, -1},
+                                     {-1, -1},            {-1, 0.0},            {-1, 0.15},
+                                     {-1, 0.4}};
     int saw_old = 0, saw_new = 0, mid_write = 0;
-    const int planned = 8, most = 20;
-    for (int k = 0; k < most && (k < planned || mid_write == 0); ++k) {
+    for (std::size_t k = 0; k < kills.size(); ++k) {
         const std::string dir = t.file("out" + std::to_string(k));
         std::filesystem::create_directories(dir);
         t.write("out" + std::to_string(k) + "/" + name, old);
@@ -403,25 +413,39 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
                   out.c_str(), static_cast<char*>(nullptr));
             _exit(127);
         }
-        // The planned ones from 10 % to 115 % of a bake's time, the eighth runs to the end (a
-        // loaded machine may stretch a bake past every kill); more, if none landed mid-write,
-        // spread over the second half of the bake, where the write is.
-        const bool to_end = k == planned - 1;
-        const double at = k < planned ? seconds * (0.1 + 1.05 * k / 6.0)
-                                      : seconds * (0.5 + 0.5 * ((k - planned) % 6) / 6.0);
-        if (!to_end) {
-            std::this_thread::sleep_for(std::chrono::duration<double>(at));
-            kill(pid, SIGKILL);
+        const Kill& kill_at = kills[k];
+        bool killed = false;
+        if (kill_at.at >= 0) {
+            std::this_thread::sleep_for(std::chrono::duration<double>(kill_at.at));
+            killed = true;
+        } else if (kill_at.after_temp >= 0) {
+            // Poll (bounded: the bake's own end stops it) until a temporary of the texture shows.
+            for (;;) {
+                bool temp = false;
+                std::error_code ec;
+                for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+                    temp = temp || io::is_temp_name_for(dir + "/" + name,
+                                                        e.path().filename().string());
+                int status = 0;
+                if (temp || waitpid(pid, &status, WNOHANG) != 0) {
+                    killed = temp;
+                    break;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+            ASSERT_TRUE(killed) << "the bake ended without its write ever showing";
+            std::this_thread::sleep_for(std::chrono::duration<double>(kill_at.after_temp));
         }
+        if (killed) kill(pid, SIGKILL);
         int status = 0;
         waitpid(pid, &status, 0);
-        if (to_end) {
+        if (!killed) {
             EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
         }
         std::vector<std::uint8_t> now;
         ASSERT_EQ(io::read_file(dir + "/" + name, &now), "");
         const bool is_old = now == old, is_new = now == fresh;
-        EXPECT_TRUE(is_old || is_new) << "killed at " << at << " s: the file is neither";
+        EXPECT_TRUE(is_old || is_new) << "kill " << k << ": the file is neither";
         saw_old += is_old;
         saw_new += is_new;
         // A kill during the write leaves only a hidden temporary file beside it.
@@ -434,7 +458,7 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
         }
     }
     // The first kill, a tenth into the bake, comes before any write; the bake left to finish
-    // writes the new file; at least one kill landed during the write.
+    // writes the new file; kills landed during the write.
     EXPECT_GT(saw_old, 0);
     EXPECT_GT(saw_new, 0);
     EXPECT_GE(mid_write, 1) << "no kill landed during a write";
