@@ -2,6 +2,8 @@
 // every error path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 
@@ -196,10 +198,26 @@ TEST(image_io, every_fault_leaves_the_old_texture_or_the_new_one) {
         for (auto& b : old_image.pixels) b = static_cast<std::uint8_t>(b ^ 0x40);
         std::vector<std::uint8_t> old_bytes;
         ASSERT_EQ(io::encode_image(path, old_image, like, &old_bytes), "");
+        // OpenImageIO stamps a TIFF and an EXR with the time it was written
+        // ("YYYY:MM:DD HH:MM:SS"): a second apart, two encodings of one image differ there only.
+        const auto without_time = [](const std::vector<std::uint8_t>& b) {
+            std::vector<std::uint8_t> out = b;
+            const char* shape = "dddd:dd:dd dd:dd:dd";
+            for (std::size_t i = 0; i + 19 <= out.size(); ++i) {
+                bool match = true;
+                for (std::size_t k = 0; k < 19 && match; ++k)
+                    match = shape[k] == 'd' ? std::isdigit(out[i + k]) != 0 : out[i + k] == shape[k];
+                if (match) std::fill(out.begin() + static_cast<std::ptrdiff_t>(i),
+                                     out.begin() + static_cast<std::ptrdiff_t>(i + 19), '0');
+            }
+            return out;
+        };
         const test::SweepResult r = test::sweep_write_faults(
             dir.path(), {path}, [&] { dir.write(io::file_name(path), old_bytes); },
             [&] { return io::write_image_atomic(path, new_image, like); },
-            std::string(c.ext) == ".png");
+            std::string(c.ext) == ".png",
+            std::string(c.ext) == ".tif" || std::string(c.ext) == ".exr" ? test::Normalize(without_time)
+                                                                        : test::Normalize());
         EXPECT_EQ(r.writes, 1) << c.ext;
     }
 }
