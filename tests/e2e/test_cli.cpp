@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/cli_run.h"
 #include "support/temp_dir.h"
 #include "support/write_faults.h"
 #include "texstitch/io/files.h"
@@ -26,28 +27,9 @@
 namespace texstitch {
 namespace {
 
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
+using Result = test::CliResult;
 
 // `env`: "NAME=value " assignments put before the command.
-Result run(const std::string& args, const test::TempDir& scratch, const std::string& env = "") {
-    const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
-    const std::string cmd = env + std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" +
-                            err + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    // A child killed by a signal: the shell reports 128 + the signal.
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream o(out), e(err);
-    std::stringstream so, se;
-    so << o.rdbuf();
-    se << e.rdbuf();
-    r.out = so.str();
-    r.err = se.str();
-    return r;
-}
 
 int lines(const std::string& s) {
     int n = 0;
@@ -55,9 +37,6 @@ int lines(const std::string& s) {
     return n;
 }
 
-std::string q(const std::string& s) {
-    return "'" + s + "'";
-}
 
 // Is `s` well-formed UTF-8 with no control byte but the line ends? (Decoded here by code point:
 // a sequence must not be overlong, a surrogate or above U+10FFFF.)
@@ -119,7 +98,7 @@ TEST(cli, damaged_models_get_one_readable_line_and_no_output) {
         tiny.pixels.assign(4 * 4 * 3, 200);
         ASSERT_EQ(io::write_image_atomic(t.file("tiny.png"), tiny, like), "");
     }
-    const std::string detail = q(t.file("tiny.png"));
+    const std::string detail = test::shell_quote(t.file("tiny.png"));
     struct Source {
         const char* asset;
         const char* name;       // the damaged copy's file name
@@ -167,8 +146,8 @@ TEST(cli, damaged_models_get_one_readable_line_and_no_output) {
             t.write(src.name, damaged[k]);
             const std::string out = t.file("out" + std::to_string(runs++));
             // A box far from the model: a harmless damage bakes nothing, quickly.
-            const Result r = run("bake --model " + q(t.file(src.name)) + " --detail " + detail +
-                                     " --center 100,100,100 --size 1,1,1 -o " + q(out),
+            const Result r = test::run_cli("bake --model " + test::shell_quote(t.file(src.name)) + " --detail " + detail +
+                                     " --center 100,100,100 --size 1,1,1 -o " + test::shell_quote(out),
                                  t);
             std::string why;
             EXPECT_TRUE(readable_lines(r.err, &why)) << "mutation " << k << ": " << why;
@@ -194,26 +173,26 @@ TEST(cli, damaged_models_get_one_readable_line_and_no_output) {
 
 TEST(cli, help_and_usage_errors) {
     test::TempDir t;
-    Result r = run("--help", t);
+    Result r = test::run_cli("--help", t);
     EXPECT_EQ(r.code, 0);
     EXPECT_NE(r.out.find("texstitch bake PROJECT.json -o OUT_DIR"), std::string::npos);
-    r = run("bake --help", t);
+    r = test::run_cli("bake --help", t);
     EXPECT_EQ(r.code, 0);
-    r = run("bake", t);
+    r = test::run_cli("bake", t);
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(lines(r.err), 1) << r.err;
-    r = run("bake project.json", t);
+    r = test::run_cli("bake project.json", t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("-o OUT_DIR"), std::string::npos) << r.err;
-    r = run("bake --frobnicate -o x", t);
+    r = test::run_cli("bake --frobnicate -o x", t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--frobnicate"), std::string::npos);
-    r = run("bake --model m.glb --detail d.png --center 0,0 --size 1,1,1 -o x", t);
+    r = test::run_cli("bake --model m.glb --detail d.png --center 0,0 --size 1,1,1 -o x", t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--center"), std::string::npos);
-    r = run("bake --model m.glb --detail d.png --center 0,0,0 --size 1,nan,1 -o x", t);
+    r = test::run_cli("bake --model m.glb --detail d.png --center 0,0,0 --size 1,nan,1 -o x", t);
     EXPECT_EQ(r.code, 2);
-    r = run("bake --model m.glb --detail d.png --center 0,0,0 --size 1,0,1 -o x", t);
+    r = test::run_cli("bake --model m.glb --detail d.png --center 0,0,0 --size 1,0,1 -o x", t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("'size'"), std::string::npos) << r.err;
 }
@@ -222,9 +201,9 @@ TEST(cli, help_and_usage_errors) {
 // std::filesystem::absolute.
 TEST(cli, an_empty_mask_path_is_a_usage_error) {
     test::TempDir t;
-    const Result r = run("bake --model " + q(test::asset("Duck/Duck.glb")) + " --detail " +
-                             q(test::asset("details/orientation_F.png")) +
-                             " --center 0,0,0 --size 1,1,1 --mask '' -o " + q(t.file("out")),
+    const Result r = test::run_cli("bake --model " + test::shell_quote(test::asset("Duck/Duck.glb")) + " --detail " +
+                             test::shell_quote(test::asset("details/orientation_F.png")) +
+                             " --center 0,0,0 --size 1,1,1 --mask '' -o " + test::shell_quote(t.file("out")),
                          t);
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -235,22 +214,22 @@ TEST(cli, an_empty_mask_path_is_a_usage_error) {
 TEST(cli, bad_inputs_exit_3_with_one_line_naming_the_file) {
     test::TempDir t;
     t.write("broken.json", std::string("{ \"version\": 1, "));
-    Result r = run("bake " + q(t.file("broken.json")) + " -o " + q(t.file("out")), t);
+    Result r = test::run_cli("bake " + test::shell_quote(t.file("broken.json")) + " -o " + test::shell_quote(t.file("out")), t);
     EXPECT_EQ(r.code, 3);
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
     t.write("v2.json", std::string(R"({"version": 2, "model": "m.glb"})"));
-    r = run("bake " + q(t.file("v2.json")) + " -o " + q(t.file("out")), t);
+    r = test::run_cli("bake " + test::shell_quote(t.file("v2.json")) + " -o " + test::shell_quote(t.file("out")), t);
     EXPECT_EQ(r.code, 3);
     EXPECT_NE(r.err.find("version 2"), std::string::npos) << r.err;
     t.write("nomodel.json",
             std::string(R"({"version": 1, "model": "absent.glb", "stitches": []})"));
-    r = run("bake " + q(t.file("nomodel.json")) + " -o " + q(t.file("out")), t);
+    r = test::run_cli("bake " + test::shell_quote(t.file("nomodel.json")) + " -o " + test::shell_quote(t.file("out")), t);
     EXPECT_EQ(r.code, 3);
     EXPECT_NE(r.err.find("absent.glb"), std::string::npos) << r.err;
-    r = run("bake --model " + q(test::asset("Duck/Duck.glb")) + " --detail " +
-                q(t.file("nope.png")) + " --center 0,1,0.5 --size 0.5,0.5,0.5 -o " +
-                q(t.file("out")),
+    r = test::run_cli("bake --model " + test::shell_quote(test::asset("Duck/Duck.glb")) + " --detail " +
+                test::shell_quote(t.file("nope.png")) + " --center 0,1,0.5 --size 0.5,0.5,0.5 -o " +
+                test::shell_quote(t.file("out")),
             t);
     EXPECT_EQ(r.code, 3);
     EXPECT_NE(r.err.find("nope.png"), std::string::npos) << r.err;
@@ -265,8 +244,8 @@ TEST(cli, single_stitch_bake_writes_only_the_changed_texture_with_a_json_summary
     std::vector<std::uint8_t> before;
     ASSERT_EQ(io::read_file(duck, &before), "");
     Result r =
-        run("bake --model " + q(duck) + " --detail " + q(test::asset("details/orientation_F.png")) +
-                " --center 0.1,0.9,0.5 --size 0.5,0.5,0.8 --name F --json -o " + q(t.file("out")),
+        test::run_cli("bake --model " + test::shell_quote(duck) + " --detail " + test::shell_quote(test::asset("details/orientation_F.png")) +
+                " --center 0.1,0.9,0.5 --size 0.5,0.5,0.8 --name F --json -o " + test::shell_quote(t.file("out")),
             t);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -298,11 +277,11 @@ TEST(cli, one_stitch_with_several_maps_lands_each_in_its_channel) {
     test::TempDir t;
     const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
     Result r =
-        run("bake --model " + q(bottle) + " --detail " + q(test::asset("details/scar_height.png")) +
+        test::run_cli("bake --model " + test::shell_quote(bottle) + " --detail " + test::shell_quote(test::asset("details/scar_height.png")) +
                 " --target normal --kind height --strength 3 --map roughness=" +
-                q(test::asset("details/scar_height.png")) + " --mask " +
-                q(test::asset("details/scar_height.png")) +
-                " --center 0,0,0.06 --size 0.03,0.12,0.05 --json -o " + q(t.file("out")),
+                test::shell_quote(test::asset("details/scar_height.png")) + " --mask " +
+                test::shell_quote(test::asset("details/scar_height.png")) +
+                " --center 0,0,0.06 --size 0.03,0.12,0.05 --json -o " + test::shell_quote(t.file("out")),
             t);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -315,16 +294,16 @@ TEST(cli, one_stitch_with_several_maps_lands_each_in_its_channel) {
     EXPECT_TRUE(std::filesystem::exists(t.file("out/WaterBottle_occlusionRoughnessMetallic.png")));
     EXPECT_FALSE(std::filesystem::exists(t.file("out/WaterBottle_baseColor.png")));
     // Maps that do not fit, or do not parse, are usage errors.
-    r = run("bake --model " + q(bottle) + " --detail " + q(test::asset("details/scar_normal.png")) +
-                " --kind normal --center 0,0,0.06 --size 0.03,0.12,0.05 -o " + q(t.file("out2")),
+    r = test::run_cli("bake --model " + test::shell_quote(bottle) + " --detail " + test::shell_quote(test::asset("details/scar_normal.png")) +
+                " --kind normal --center 0,0,0.06 --size 0.03,0.12,0.05 -o " + test::shell_quote(t.file("out2")),
             t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("cannot be stamped into the baseColor channel"), std::string::npos)
         << r.err;
-    r = run("bake --model " + q(bottle) +
+    r = test::run_cli("bake --model " + test::shell_quote(bottle) +
                 " --detail x.png --map shiny=x.png --center 0,0,0 "
                 "--size 1,1,1 -o " +
-                q(t.file("out3")),
+                test::shell_quote(t.file("out3")),
             t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--map must be KIND=IMAGE"), std::string::npos) << r.err;
@@ -342,18 +321,18 @@ TEST(cli, project_bake_refuses_the_sources_folder_unless_told) {
          "rotation": [0, 0, 0, 1], "size": [1, 1, 0.2], "opacity": 1.0}]})"));
     std::vector<std::uint8_t> logo;
     ASSERT_EQ(io::read_file(t.file("CesiumLogoFlat.png"), &logo), "");
-    Result r = run("bake " + q(t.file("shot.json")) + " -o " + q(t.path()), t);
+    Result r = test::run_cli("bake " + test::shell_quote(t.file("shot.json")) + " -o " + test::shell_quote(t.path()), t);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("folder of the source files"), std::string::npos) << r.err;
     std::vector<std::uint8_t> same;
     ASSERT_EQ(io::read_file(t.file("CesiumLogoFlat.png"), &same), "");
     EXPECT_EQ(logo, same);
-    r = run("bake " + q(t.file("shot.json")) + " -o " + q(t.file("baked")), t);
+    r = test::run_cli("bake " + test::shell_quote(t.file("shot.json")) + " -o " + test::shell_quote(t.file("baked")), t);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(std::filesystem::exists(t.file("baked/CesiumLogoFlat.png")));
     EXPECT_NE(r.err.find("warning: stitch 'front'"), std::string::npos)
         << "the shared-texel warning reaches the artist";
-    r = run("bake " + q(t.file("shot.json")) + " --allow-source-dir -o " + q(t.path()), t);
+    r = test::run_cli("bake " + test::shell_quote(t.file("shot.json")) + " --allow-source-dir -o " + test::shell_quote(t.path()), t);
     EXPECT_EQ(r.code, 0) << r.err;
 }
 
@@ -373,9 +352,9 @@ TEST(cli, obj_models_bake_too_and_keep_a_16_bit_texture_16_bit) {
         "quad.obj",
         std::string("mtllib quad.mtl\nv -0.5 -0.5 0\nv 0.5 -0.5 0\nv -0.5 0.5 0\nv 0.5 0.5 0\n"
                     "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl skin\nf 1/1 2/2 3/3\nf 3/3 2/2 4/4\n"));
-    Result r = run("bake --model " + q(t.file("quad.obj")) + " --detail " +
-                       q(test::asset("details/orientation_F.png")) +
-                       " --center 0,0,0 --size 1,1,0.2 -o " + q(t.file("out")),
+    Result r = test::run_cli("bake --model " + test::shell_quote(t.file("quad.obj")) + " --detail " +
+                       test::shell_quote(test::asset("details/orientation_F.png")) +
+                       " --center 0,0,0 --size 1,1,0.2 -o " + test::shell_quote(t.file("out")),
                    t);
     ASSERT_EQ(r.code, 0) << r.err;
     Image out;
@@ -393,12 +372,12 @@ TEST(cli, obj_models_bake_too_and_keep_a_16_bit_texture_16_bit) {
 
 TEST(cli, info_describes_a_model) {
     test::TempDir t;
-    Result r = run("info --json " + q(test::asset("WaterBottle/glTF/WaterBottle.gltf")), t);
+    Result r = test::run_cli("info --json " + test::shell_quote(test::asset("WaterBottle/glTF/WaterBottle.gltf")), t);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["triangles"], 4510);
     EXPECT_EQ(j["images"].size(), 4u);
-    r = run("info " + q(t.file("none.glb")), t);
+    r = test::run_cli("info " + test::shell_quote(t.file("none.glb")), t);
     EXPECT_EQ(r.code, 3);
 }
 
@@ -477,9 +456,9 @@ TEST(cli, each_bad_input_names_its_file_exits_3_and_writes_nothing) {
         const std::string out = t.file("out-" + std::to_string(&c - cases.data()));
         const std::string detail =
             c.detail.empty() ? test::asset("details/orientation_F.png") : c.detail;
-        Result r = run("bake --model " + q(c.model) + " --detail " + q(detail) +
-                           " --center 0,0,0 --size 2,2,2 -o " + q(out) + " --gltf " +
-                           q(out + "/copy.gltf"),
+        Result r = test::run_cli("bake --model " + test::shell_quote(c.model) + " --detail " + test::shell_quote(detail) +
+                           " --center 0,0,0 --size 2,2,2 -o " + test::shell_quote(out) + " --gltf " +
+                           test::shell_quote(out + "/copy.gltf"),
                        t);
         EXPECT_EQ(r.code, 3) << r.err;
         EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -510,11 +489,11 @@ TEST(cli, a_bake_killed_mid_write_leaves_the_previous_file_intact) {
     const std::string bottle = test::asset("WaterBottle/glTF/WaterBottle.gltf");
     const std::string rose = test::asset("details/tattoo_rose.png");
     const std::string slow = "none,slow:25";
-    const std::string args = "bake --model " + q(bottle) + " --detail " + q(rose) +
+    const std::string args = "bake --model " + test::shell_quote(bottle) + " --detail " + test::shell_quote(rose) +
                              " --center 0,0,0.06 --size 0.08,0.08,0.05 -o ";  // as below
     // The new result, and how long a (slowed) bake takes.
     const auto start = std::chrono::steady_clock::now();
-    Result r = run(args + q(t.file("new")), t, "TEXSTITCH_TEST_WRITE_FAULT=" + slow + " ");
+    Result r = test::run_cli(args + test::shell_quote(t.file("new")), t, "TEXSTITCH_TEST_WRITE_FAULT=" + slow + " ");
     ASSERT_EQ(r.code, 0) << r.err;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -622,11 +601,11 @@ TEST(cli, a_bake_failing_or_dying_mid_write_leaves_old_or_new_files) {
         t.write("src/BoxTextured.gltf", d.dump(2));
     }
     const std::string out = t.file("out");
-    const std::string args = "bake --model " + q(t.file("src/BoxTextured.gltf")) + " --detail " +
-                             q(test::asset("details/orientation_F.png")) +
-                             " --center 0,0,0 --size 2,2,2 -o " + q(out) + " --gltf " +
-                             q(out + "/copy.gltf");
-    Result r = run(args, t);
+    const std::string args = "bake --model " + test::shell_quote(t.file("src/BoxTextured.gltf")) + " --detail " +
+                             test::shell_quote(test::asset("details/orientation_F.png")) +
+                             " --center 0,0,0 --size 2,2,2 -o " + test::shell_quote(out) + " --gltf " +
+                             test::shell_quote(out + "/copy.gltf");
+    Result r = test::run_cli(args, t);
     ASSERT_EQ(r.code, 0) << r.err;
     // In the order the bake writes them.
     const std::vector<std::string> names = {"CesiumLogoFlat.png", "extra.png", "BoxTextured0.bin",
@@ -668,7 +647,7 @@ TEST(cli, a_bake_failing_or_dying_mid_write_leaves_old_or_new_files) {
     };
 
     put_old();
-    r = run(args, t, "TEXSTITCH_TEST_WRITE_FAULT=fail-before-rename,skip:1 ");
+    r = test::run_cli(args, t, "TEXSTITCH_TEST_WRITE_FAULT=fail-before-rename,skip:1 ");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("extra.png: cannot move the finished file into place (injected fault)"),
@@ -678,7 +657,7 @@ TEST(cli, a_bake_failing_or_dying_mid_write_leaves_old_or_new_files) {
     EXPECT_TRUE(temps().empty());
 
     put_old();
-    r = run(args, t, "TEXSTITCH_TEST_WRITE_FAULT=abort-after:100,skip:2 ");
+    r = test::run_cli(args, t, "TEXSTITCH_TEST_WRITE_FAULT=abort-after:100,skip:2 ");
     EXPECT_EQ(r.code, 128 + SIGKILL) << r.err;  // as the shell reports a killed child
     check(2, "died writing the third file");
     const std::vector<std::string> left = temps();
@@ -687,7 +666,7 @@ TEST(cli, a_bake_failing_or_dying_mid_write_leaves_old_or_new_files) {
         << left[0];
     EXPECT_EQ(fs::file_size(left[0]), 100u);
     test::age_files(left);
-    r = run(args, t);
+    r = test::run_cli(args, t);
     EXPECT_EQ(r.code, 0) << r.err;
     check(names.size(), "the next bake");
     EXPECT_TRUE(temps().empty()) << "the stale temporary stayed";

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/cli_run.h"
 #include "support/temp_dir.h"
 #include "texstitch/io/files.h"
 
@@ -25,30 +26,9 @@ namespace fs = std::filesystem;
 namespace texstitch {
 namespace {
 
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
+using Result = test::CliResult;
 
-Result run(const std::string& args, const test::TempDir& scratch) {
-    const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
-    const std::string cmd =
-        std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream o(out), e(err);
-    std::stringstream so, se;
-    so << o.rdbuf();
-    se << e.rdbuf();
-    r.out = so.str();
-    r.err = se.str();
-    return r;
-}
 
-std::string q(const std::string& s) {
-    return "'" + s + "'";
-}
 
 std::vector<std::string> lines_of(const std::string& s) {
     std::vector<std::string> out;
@@ -120,14 +100,14 @@ TEST(cli_batch, each_project_lands_in_its_stem_folder_exactly_as_a_bake_of_it_al
                                               test::asset("details/orientation_F.png")};
     std::vector<std::vector<std::uint8_t>> before;
     for (const std::string& s : sources) before.push_back(bytes_of(s));
-    const Result r = run("bake " + q(a) + " " + q(b) + " " + q(c) + " --jobs 2 -o " +
-                             q(t.file("root")),
+    const Result r = test::run_cli("bake " + test::shell_quote(a) + " " + test::shell_quote(b) + " " + test::shell_quote(c) + " --jobs 2 -o " +
+                             test::shell_quote(t.file("root")),
                          t);
     ASSERT_EQ(r.code, 0) << r.err;
     for (const std::string& p : {a, b, c}) {
         const std::string stem = fs::path(p).stem().string();
         SCOPED_TRACE(stem);
-        const Result alone = run("bake " + q(p) + " -o " + q(t.file("alone/" + stem)), t);
+        const Result alone = test::run_cli("bake " + test::shell_quote(p) + " -o " + test::shell_quote(t.file("alone/" + stem)), t);
         ASSERT_EQ(alone.code, 0) << alone.err;
         const auto want = tree(t.file("alone/" + stem));
         ASSERT_FALSE(want.empty());
@@ -151,7 +131,7 @@ TEST(cli_batch, two_projects_with_one_stem_are_an_error_before_anything_is_writt
     const std::string two = duck(t, "b/hero.json", "0.1,0.9,0.5");
     const std::string other = box(t, "box.json");
     const Result r =
-        run("bake " + q(other) + " " + q(one) + " " + q(two) + " -o " + q(t.file("root")), t);
+        test::run_cli("bake " + test::shell_quote(other) + " " + test::shell_quote(one) + " " + test::shell_quote(two) + " -o " + test::shell_quote(t.file("root")), t);
     EXPECT_EQ(r.code, 2);
     ASSERT_EQ(lines_of(r.err).size(), 1u) << r.err;
     EXPECT_NE(r.err.find(one + " and " + two), std::string::npos) << r.err;
@@ -165,9 +145,9 @@ TEST(cli_batch, a_failed_project_is_named_once_and_the_others_still_bake) {
     const std::string nodetail = project(t, "nodetail.json", "Duck/Duck.glb",
                                          "details/absent.png", "0.1,0.9,0.5", "0.5,0.5,0.8");
     const std::string good2 = box(t, "good2.json");
-    const std::string list = "bake " + q(good1) + " " + q(t.file("broken.json")) + " " +
-                             q(nodetail) + " " + q(good2) + " --jobs 2 -o " + q(t.file("root"));
-    Result r = run(list, t);
+    const std::string list = "bake " + test::shell_quote(good1) + " " + test::shell_quote(t.file("broken.json")) + " " +
+                             test::shell_quote(nodetail) + " " + test::shell_quote(good2) + " --jobs 2 -o " + test::shell_quote(t.file("root"));
+    Result r = test::run_cli(list, t);
     EXPECT_EQ(r.code, 4) << r.err;
     EXPECT_TRUE(fs::exists(t.file("root/good1/Duck_image0.png")));
     EXPECT_TRUE(fs::exists(t.file("root/good2/CesiumLogoFlat.png")));
@@ -184,7 +164,7 @@ TEST(cli_batch, a_failed_project_is_named_once_and_the_others_still_bake) {
     EXPECT_NE(last.find(nodetail), std::string::npos) << last;
 
     // --json: one line per project as it finishes, then the summary line.
-    r = run(list + " --json --force", t);
+    r = test::run_cli(list + " --json --force", t);
     EXPECT_EQ(r.code, 4);
     const std::vector<std::string> out = lines_of(r.out);
     ASSERT_EQ(out.size(), 5u) << r.out;
@@ -214,8 +194,8 @@ TEST(cli_batch, fail_fast_starts_nothing_after_the_first_failure) {
     const std::string bad = project(t, "bad.json", "Duck/Duck.glb", "details/absent.png",
                                     "0.1,0.9,0.5", "0.5,0.5,0.8");
     const std::string good2 = box(t, "good2.json");
-    const Result r = run("bake " + q(good1) + " " + q(bad) + " " + q(good2) +
-                             " --jobs 1 --fail-fast -o " + q(t.file("root")),
+    const Result r = test::run_cli("bake " + test::shell_quote(good1) + " " + test::shell_quote(bad) + " " + test::shell_quote(good2) +
+                             " --jobs 1 --fail-fast -o " + test::shell_quote(t.file("root")),
                          t);
     EXPECT_EQ(r.code, 4) << r.err;
     EXPECT_TRUE(fs::exists(t.file("root/good1/Duck_image0.png")));
@@ -225,8 +205,8 @@ TEST(cli_batch, fail_fast_starts_nothing_after_the_first_failure) {
         << r.err;
     // A project file that does not parse stops the batch before any bake.
     t.write("broken.json", std::string("{"));
-    const Result p = run("bake " + q(good2) + " " + q(t.file("broken.json")) +
-                             " --fail-fast -o " + q(t.file("root2")),
+    const Result p = test::run_cli("bake " + test::shell_quote(good2) + " " + test::shell_quote(t.file("broken.json")) +
+                             " --fail-fast -o " + test::shell_quote(t.file("root2")),
                          t);
     EXPECT_EQ(p.code, 4);
     EXPECT_FALSE(fs::exists(t.file("root2")));
@@ -242,7 +222,7 @@ TEST(cli_batch, up_to_date_projects_are_skipped_unless_forced) {
         "center": [0.1, 0.9, 0.5], "rotation": [0, 0, 0, 1], "size": [0.5, 0.5, 0.8]}]})");
     const std::string other = box(t, "other.json");
     const std::string cmd =
-        "bake " + q(t.file("mine.json")) + " " + q(other) + " --json -o " + q(t.file("root"));
+        "bake " + test::shell_quote(t.file("mine.json")) + " " + test::shell_quote(other) + " --json -o " + test::shell_quote(t.file("root"));
     const auto statuses = [](const Result& r) {
         std::map<std::string, std::string> s;
         for (const std::string& l : lines_of(r.out)) {
@@ -252,13 +232,13 @@ TEST(cli_batch, up_to_date_projects_are_skipped_unless_forced) {
         }
         return s;
     };
-    Result r = run(cmd, t);
+    Result r = test::run_cli(cmd, t);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(statuses(r), (std::map<std::string, std::string>{{"mine", "baked"},
                                                                {"other", "baked"}}));
     const auto first = tree(t.file("root"));
     const auto stamp = fs::last_write_time(t.file("root/mine/Duck_image0.png"));
-    r = run(cmd, t);
+    r = test::run_cli(cmd, t);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(statuses(r), (std::map<std::string, std::string>{{"mine", "skipped"},
                                                                {"other", "skipped"}}));
@@ -266,19 +246,19 @@ TEST(cli_batch, up_to_date_projects_are_skipped_unless_forced) {
     EXPECT_EQ(tree(t.file("root")), first);
     // A changed input (the detail, newer than the outputs) re-bakes only its project.
     fs::last_write_time(t.file("F.png"), fs::file_time_type::clock::now() + std::chrono::hours(1));
-    r = run(cmd, t);
+    r = test::run_cli(cmd, t);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(statuses(r), (std::map<std::string, std::string>{{"mine", "baked"},
                                                                {"other", "skipped"}}));
     // So does a deleted output.
     fs::remove(t.file("root/other/CesiumLogoFlat.png"));
     fs::last_write_time(t.file("F.png"), fs::file_time_type::clock::now() - std::chrono::hours(1));
-    r = run(cmd, t);
+    r = test::run_cli(cmd, t);
     EXPECT_EQ(statuses(r), (std::map<std::string, std::string>{{"mine", "skipped"},
                                                                {"other", "baked"}}));
     EXPECT_EQ(tree(t.file("root")).size(), first.size());
     // --force bakes everything again, to the same bytes.
-    r = run(cmd + " --force", t);
+    r = test::run_cli(cmd + " --force", t);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(statuses(r), (std::map<std::string, std::string>{{"mine", "baked"},
                                                                {"other", "baked"}}));
@@ -301,7 +281,7 @@ TEST(cli_batch, a_project_whose_folder_would_be_its_sources_fails_alone_and_sour
     const auto sources = tree(t.file("box"));
     const std::string other = duck(t, "duck.json", "0.1,0.9,0.5");
     const Result r =
-        run("bake " + q(t.file("box.json")) + " " + q(other) + " -o " + q(t.path()), t);
+        test::run_cli("bake " + test::shell_quote(t.file("box.json")) + " " + test::shell_quote(other) + " -o " + test::shell_quote(t.path()), t);
     EXPECT_EQ(r.code, 4) << r.err;
     EXPECT_EQ(count_lines_with(r.err, "folder of the source files"), 1) << r.err;
     EXPECT_EQ(tree(t.file("box")), sources);
@@ -319,9 +299,9 @@ TEST(cli_batch, a_killed_batch_leaves_complete_files_and_the_next_run_finishes) 
                                  : duck(t, "p" + std::to_string(i) + ".json", "0.1,0.9,0.5"));
     }
     std::string args;
-    for (const std::string& p : projects) args += " " + q(p);
+    for (const std::string& p : projects) args += " " + test::shell_quote(p);
     const auto start = std::chrono::steady_clock::now();
-    const Result whole = run("bake" + args + " -o " + q(t.file("whole")), t);
+    const Result whole = test::run_cli("bake" + args + " -o " + test::shell_quote(t.file("whole")), t);
     ASSERT_EQ(whole.code, 0) << whole.err;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -365,7 +345,7 @@ TEST(cli_batch, a_killed_batch_leaves_complete_files_and_the_next_run_finishes) 
             partial += !got.count(".texstitch-bake.json");
         }
         // The next run bakes what is missing and ends with everything complete.
-        const Result again = run("bake" + args + " -o " + q(root), t);
+        const Result again = test::run_cli("bake" + args + " -o " + test::shell_quote(root), t);
         ASSERT_EQ(again.code, 0) << again.err;
         for (const std::string& p : projects) {
             const std::string stem = fs::path(p).stem().string();

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "support/scenes.h"
+#include "support/cli_run.h"
 #include "support/temp_dir.h"
 #include "texstitch/io/files.h"
 #include "texstitch/io/image_io.h"
@@ -25,26 +26,8 @@ std::string fixture(const std::string& rel) {
     return std::string(TEXSTITCH_FIXTURES_DIR) + "/dcc/" + rel;
 }
 
-struct Outcome {
-    int code = -1;
-    std::string out, err;
-};
+using Outcome = test::CliResult;
 
-Outcome run(const std::string& args, const test::TempDir& scratch) {
-    const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
-    const std::string cmd =
-        std::string(TEXSTITCH_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Outcome r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream o(out), e(err);
-    std::stringstream so, se;
-    so << o.rdbuf();
-    se << e.rdbuf();
-    r.out = so.str();
-    r.err = se.str();
-    return r;
-}
 
 std::string text_of(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
@@ -55,7 +38,7 @@ std::string text_of(const std::string& path) {
 
 TEST(cli_formats, info_lists_an_fbx_and_its_embedded_texture) {
     test::TempDir t;
-    Outcome r = run("info '" + fixture("sphere_embedded.fbx") + "'", t);
+    Outcome r = test::run_cli("info '" + fixture("sphere_embedded.fbx") + "'", t);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("224 triangles"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("sphere_color.png 64x64 (embedded)"), std::string::npos) << r.out;
@@ -77,14 +60,14 @@ TEST(cli_formats, info_lists_udim_tiles) {
     src.write("m.obj", std::string("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\n"
                                    "vt 0.1 0.1\nvt 0.9 0.1\nvt 0.9 0.9\nvt 1.1 0.1\nvt 1.9 0.1\n"
                                    "vt 1.9 0.9\nusemtl skin\nf 1/1 2/2 3/3\nf 2/4 4/5 3/6\n"));
-    Outcome r = run("info '" + src.file("m.obj") + "'", t);
+    Outcome r = test::run_cli("info '" + src.file("m.obj") + "'", t);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("skin.1001.png 8x8 (UDIM skin.<UDIM>.png tile 1001)"), std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("skin.1002.png 16x8 (UDIM skin.<UDIM>.png tile 1002)"),
               std::string::npos)
         << r.out;
-    r = run("info --json '" + src.file("m.obj") + "'", t);
+    r = test::run_cli("info --json '" + src.file("m.obj") + "'", t);
     EXPECT_NE(r.out.find("\"udimTile\": 1002"), std::string::npos) << r.out;
 }
 
@@ -109,7 +92,7 @@ TEST(cli_formats, malformed_fbx_and_collada_one_line_exit_3_no_output) {
     for (const Case& c : cases) {
         src.write(c.name, c.bytes);
         const std::string out = scratch.file(std::string("out_") + c.name);
-        Outcome r = run("bake --model '" + src.file(c.name) + "' --detail '" +
+        Outcome r = test::run_cli("bake --model '" + src.file(c.name) + "' --detail '" +
                         test::asset("details/tattoo_rose.png") +
                         "' --center 0,0,0.4 --size 0.5,0.5,0.4 -o '" + out + "'",
                     scratch);
